@@ -1,0 +1,25 @@
+#include <cstdio>
+
+#include <ode/ode.h>
+#include <pugixml.hpp>
+#include <spdlog/version.h>
+
+#include "app/commands.hpp"
+#include "worker/ode_handles.hpp"
+
+namespace snakebot::app {
+
+void add_version_command(CLI::App& app, CommandRun& run) {
+  CLI::App* cmd = app.add_subcommand("version", "Print the versions of snakebot and its libraries");
+  cmd->callback([&run] {
+    run = [] {
+      std::printf("snakebot %s\n", SNAKEBOT_VERSION);
+      std::printf("ODE: %s\n", snakebot::ode_configuration().c_str());
+      std::printf("pugixml: %d\n", PUGIXML_VERSION);
+      std::printf("spdlog: %d.%d.%d\n", SPDLOG_VER_MAJOR, SPDLOG_VER_MINOR, SPDLOG_VER_PATCH);
+      return 0;
+    };
+  });
+}
+
+}  // namespace snakebot::app

@@ -1,0 +1,15 @@
+// The subcommands of the snakebot executable. Each adds itself to the CLI and sets `run` to the
+// function that executes it once the command line is parsed; `run` returns the exit code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace snakebot::app {
+
+using CommandRun = std::function<int()>;
+
+void add_version_command(CLI::App& app, CommandRun& run);
+
+}  // namespace snakebot::app

@@ -1,0 +1,182 @@
+#include "common/config_reader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "common/errors.hpp"
+
+namespace snakebot {
+
+namespace {
+long line_of(const toml::node& n) { return static_cast<long>(n.source().begin.line); }
+
+std::string describe_parse_error(const toml::parse_error& e, const std::string& source) {
+  return located(source, static_cast<long>(e.source().begin.line), std::string(e.description()));
+}
+}  // namespace
+
+toml::table parse_toml_file(const std::string& path) {
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    // toml++ reports a missing file as a parse error without a line.
+    if (e.source().begin.line == 0) throw InputError(path + ": " + std::string(e.description()));
+    throw InputError(describe_parse_error(e, path));
+  }
+}
+
+toml::table parse_toml_text(std::string_view text, const std::string& source) {
+  try {
+    return toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(describe_parse_error(e, source));
+  }
+}
+
+void apply_override(toml::table& table, std::string_view assignment) {
+  const auto eq = assignment.find('=');
+  const std::string where = "--set " + std::string(assignment);
+  if (eq == std::string_view::npos || eq == 0)
+    throw InputError(where + ": expected key=value");
+  std::string key(assignment.substr(0, eq));
+  std::string value(assignment.substr(eq + 1));
+  key.erase(std::remove_if(key.begin(), key.end(), ::isspace), key.end());
+  // Parse the value as TOML; a bare word that is not TOML is taken as a string.
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value, std::string_view("--set"));
+  } catch (const toml::parse_error&) {
+    try {
+      std::string quoted = "v = \"";
+      for (char c : value) quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+      parsed = toml::parse(quoted + "\"", std::string_view("--set"));
+    } catch (const toml::parse_error& e) {
+      throw InputError(where + ": " + std::string(e.description()));
+    }
+  }
+  // Walk the dotted path, creating tables.
+  toml::table* t = &table;
+  std::size_t start = 0;
+  while (true) {
+    const auto dot = key.find('.', start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    if (part.empty()) throw InputError(where + ": empty key component");
+    if (dot == std::string::npos) {
+      t->insert_or_assign(part, *parsed.get("v"));
+      return;
+    }
+    toml::node* next = t->get(part);
+    if (next == nullptr) {
+      t->insert(part, toml::table{});
+      next = t->get(part);
+    }
+    if (!next->is_table()) throw InputError(where + ": \"" + part + "\" is not a table");
+    t = next->as_table();
+    start = dot + 1;
+  }
+}
+
+TableReader::TableReader(const toml::table& table, std::string source, std::string prefix)
+    : table_(&table),
+      source_(std::move(source)),
+      prefix_(std::move(prefix)),
+      root_effective_(std::make_shared<toml::table>()),
+      effective_(root_effective_.get()) {}
+
+std::string TableReader::full_key(std::string_view key) const {
+  return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
+}
+
+void TableReader::fail(std::string_view key, const std::string& what) const {
+  const toml::node* n = table_->get(key);
+  const long line = n != nullptr ? line_of(*n) : 0;
+  throw InputError(located(source_, line, "key \"" + full_key(key) + "\" " + what));
+}
+
+const toml::node* TableReader::find(std::string_view key) {
+  read_.emplace_back(key);
+  return table_->get(key);
+}
+
+double TableReader::real(std::string_view key, double fallback, double lo, double hi) {
+  const toml::node* n = find(key);
+  double v = fallback;
+  if (n != nullptr) {
+    if (auto d = n->value_exact<double>()) {
+      v = *d;
+    } else if (auto i = n->value_exact<std::int64_t>()) {
+      v = static_cast<double>(*i);
+    } else {
+      fail(key, "must be a number");
+    }
+    if (!std::isfinite(v) || v < lo || v > hi) {
+      std::ostringstream os;
+      os.precision(17);
+      os << "= " << v << " is out of range [" << lo << ", " << hi << "]";
+      fail(key, os.str());
+    }
+  }
+  effective_->insert_or_assign(std::string(key), v);
+  return v;
+}
+
+std::int64_t TableReader::integer(std::string_view key, std::int64_t fallback, std::int64_t lo,
+                                  std::int64_t hi) {
+  const toml::node* n = find(key);
+  std::int64_t v = fallback;
+  if (n != nullptr) {
+    auto i = n->value_exact<std::int64_t>();
+    if (!i) fail(key, "must be an integer");
+    v = *i;
+    if (v < lo || v > hi)
+      fail(key, "= " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " +
+                    std::to_string(hi) + "]");
+  }
+  effective_->insert_or_assign(std::string(key), v);
+  return v;
+}
+
+bool TableReader::boolean(std::string_view key, bool fallback) {
+  const toml::node* n = find(key);
+  bool v = fallback;
+  if (n != nullptr) {
+    auto b = n->value_exact<bool>();
+    if (!b) fail(key, "must be true or false");
+    v = *b;
+  }
+  effective_->insert_or_assign(std::string(key), v);
+  return v;
+}
+
+std::string TableReader::string(std::string_view key, const std::string& fallback) {
+  const toml::node* n = find(key);
+  std::string v = fallback;
+  if (n != nullptr) {
+    auto s = n->value_exact<std::string>();
+    if (!s) fail(key, "must be a string");
+    v = *s;
+  }
+  effective_->insert_or_assign(std::string(key), v);
+  return v;
+}
+
+TableReader TableReader::sub(std::string_view key) {
+  static const toml::table kEmpty;
+  const toml::node* n = find(key);
+  if (n != nullptr && !n->is_table()) fail(key, "must be a table");
+  TableReader child(n != nullptr ? *n->as_table() : kEmpty, source_, full_key(key));
+  if (!effective_->contains(key)) effective_->insert(std::string(key), toml::table{});
+  child.root_effective_ = root_effective_;
+  child.effective_ = effective_->get(key)->as_table();
+  return child;
+}
+
+void TableReader::finish() const {
+  for (const auto& [k, node] : *table_) {
+    if (std::find(read_.begin(), read_.end(), k.str()) == read_.end())
+      throw InputError(located(source_, line_of(node), "unknown key \"" + full_key(k.str()) + "\""));
+  }
+}
+
+}  // namespace snakebot

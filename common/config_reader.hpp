@@ -1,0 +1,78 @@
+// Typed, range-checked reading of TOML configuration tables. Every error names the file, the line
+// and the key; keys nobody read are reported as unknown. What was read (with defaults filled in)
+// is collected into `effective()`, which a run writes into its folder.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <utility>
+
+#include <toml++/toml.h>
+
+namespace snakebot {
+
+// Parses a TOML file; a syntax error becomes an InputError "file:line: ...".
+toml::table parse_toml_file(const std::string& path);
+// Parses TOML text; `source` names it in errors.
+toml::table parse_toml_text(std::string_view text, const std::string& source);
+
+// Applies "dotted.key=value" (the value in TOML syntax; a bare word is taken as a string) onto a
+// table, creating sub-tables as needed. Errors name the override.
+void apply_override(toml::table& table, std::string_view assignment);
+
+class TableReader {
+ public:
+  // `table` must outlive the reader; `source` is the file name; `prefix` the dotted path of the
+  // table inside the file ("" for the root).
+  TableReader(const toml::table& table, std::string source, std::string prefix = "");
+
+  double real(std::string_view key, double fallback, double lo, double hi);
+  std::int64_t integer(std::string_view key, std::int64_t fallback, std::int64_t lo,
+                       std::int64_t hi);
+  bool boolean(std::string_view key, bool fallback);
+  std::string string(std::string_view key, const std::string& fallback);
+
+  // A string key restricted to the given names, returned as their enum values.
+  template <class E>
+  E choice(std::string_view key, E fallback,
+           std::initializer_list<std::pair<std::string_view, E>> options) {
+    std::string fallback_name;
+    for (const auto& [name, value] : options)
+      if (value == fallback) fallback_name = std::string(name);
+    const std::string got = string(key, fallback_name);
+    for (const auto& [name, value] : options)
+      if (name == got) return value;
+    std::string names;
+    for (const auto& [name, value] : options) names += (names.empty() ? "" : ", ") + std::string(name);
+    fail(key, "must be one of " + names + ", not \"" + got + "\"");
+  }
+
+  // The reader of a sub-table (an empty one if the key is absent). Call finish() on it too.
+  TableReader sub(std::string_view key);
+
+  // Throws an InputError naming every key of this table that was never read.
+  void finish() const;
+
+  // The values read, defaults included, as a table (sub-tables are merged in by sub()).
+  const toml::table& effective() const { return *effective_; }
+  toml::table& effective() { return *effective_; }
+
+  [[noreturn]] void fail(std::string_view key, const std::string& what) const;
+
+ private:
+  const toml::node* find(std::string_view key);
+  std::string full_key(std::string_view key) const;
+
+  const toml::table* table_;
+  std::string source_;
+  std::string prefix_;
+  std::vector<std::string> read_;
+  std::shared_ptr<toml::table> root_effective_;  // shared by a reader and its sub-readers
+  toml::table* effective_;                         // this reader's table inside it
+};
+
+}  // namespace snakebot

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs, from Debian 12's packages, whatever snakebot needs that is missing. Idempotent: when
+# everything is there it only checks. Runs apt through sudo when not root.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config ccache git
+  libode-dev libopenmpi-dev openmpi-bin libeigen3-dev libpugixml-dev libspdlog-dev
+  libgtest-dev libgmock-dev libcli11-dev libtomlplusplus-dev
+  gnuplot-nox clang-14 libclang-rt-14-dev clang-format
+)
+# Extra packages a caller asks for (e.g. the Slurm test adds the Slurm daemons).
+packages+=("$@")
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+echo "snakebot: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

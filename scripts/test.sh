@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# The test command of the README: installs what is missing, builds everything and runs every test
+# (unit tests, multi-rank tests under mpirun). Idempotent; re-running only rebuilds what changed.
+#   ./scripts/test.sh            build in build/ (Release) and run the tests
+#   BUILD_DIR=x CMAKE_ARGS=... ./scripts/test.sh   another build folder or extra CMake options
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+./scripts/install-deps.sh
+build="${BUILD_DIR:-build}"
+jobs="$(nproc)"
+# shellcheck disable=SC2086
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+  ${CMAKE_ARGS:-} >/dev/null
+cmake --build "$build" -j "$jobs"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+ctest --test-dir "$build" --output-on-failure -j "$jobs" ${CTEST_ARGS:-}

@@ -1,0 +1,38 @@
+# Tests mirror the sources: tests/common/genome_test.cpp <-> common/genome.cpp. One GoogleTest
+# executable per library, discovered through CTest; tests needing several ranks run through
+# ${MPIEXEC_EXECUTABLE} with a fixed rank count.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# The environment every MPI launch needs here: root is allowed, more ranks than cores are fine.
+set(SNAKEBOT_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+
+function(snakebot_add_unit_tests name dir)
+  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  add_executable(${name} ${srcs})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
+  target_compile_definitions(${name} PRIVATE
+    SNAKEBOT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SNAKEBOT_BINARY="$<TARGET_FILE:snakebot>"
+    SNAKEBOT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(${name} snakebot)
+  snakebot_target_options(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SNAKEBOT_MPI_ENV}")
+endfunction()
+
+snakebot_add_unit_tests(common_tests common snakebot_common)
+snakebot_add_unit_tests(worker_tests worker snakebot_worker)
+snakebot_add_unit_tests(master_tests master snakebot_master)
+
+# Multi-rank tests: each file in tests/mpi is one program run under mpiexec with a fixed rank count.
+function(snakebot_add_mpi_test name src ranks)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE snakebot_master snakebot_worker GTest::gtest)
+  snakebot_target_options(${name})
+  add_test(NAME ${name}_np${ranks}
+    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+            ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${name}> ${MPIEXEC_POSTFLAGS})
+  set_tests_properties(${name}_np${ranks} PROPERTIES ENVIRONMENT "${SNAKEBOT_MPI_ENV}" TIMEOUT 120 LABELS mpi)
+endfunction()
+
+snakebot_add_mpi_test(mpi_roundtrip_test mpi/roundtrip_test.cpp 2)

@@ -1,0 +1,87 @@
+#include "common/config_reader.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "common/errors.hpp"
+
+namespace snakebot {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ConfigReader, ReadsTypedValuesAndFillsDefaults) {
+  const toml::table t = parse_toml_text("a = 1.5\nb = 3\n[gp]\nname = \"gt\"\n", "x.toml");
+  TableReader r(t, "x.toml");
+  EXPECT_DOUBLE_EQ(r.real("a", 0, 0, 10), 1.5);
+  EXPECT_EQ(r.integer("b", 0, 0, 10), 3);
+  EXPECT_DOUBLE_EQ(r.real("missing", 2.5, 0, 10), 2.5);
+  TableReader gp = r.sub("gp");
+  EXPECT_EQ(gp.string("name", ""), "gt");
+  gp.finish();
+  r.finish();
+  EXPECT_EQ(r.effective().at_path("gp.name").value<std::string>(), "gt");
+  EXPECT_EQ(r.effective().at_path("missing").value<double>(), 2.5);
+}
+
+TEST(ConfigReader, OutOfRangeNamesFileLineAndKey) {
+  const toml::table t = parse_toml_text("\n\nrate = 7.0\n", "cfg.toml");
+  TableReader r(t, "cfg.toml");
+  const std::string e = error_of([&] { r.real("rate", 0, 0, 1); });
+  EXPECT_THAT(e, HasSubstr("cfg.toml:3"));
+  EXPECT_THAT(e, HasSubstr("\"rate\""));
+  EXPECT_THAT(e, HasSubstr("out of range"));
+}
+
+TEST(ConfigReader, WrongTypeIsAnError) {
+  const toml::table t = parse_toml_text("n = \"ten\"\n", "cfg.toml");
+  TableReader r(t, "cfg.toml");
+  EXPECT_THAT(error_of([&] { r.integer("n", 0, 0, 100); }), HasSubstr("must be an integer"));
+}
+
+TEST(ConfigReader, UnknownKeysAreReportedWithTheirLine) {
+  const toml::table t = parse_toml_text("[gp]\nsize = 3\ntypo = 1\n", "cfg.toml");
+  TableReader r(t, "cfg.toml");
+  TableReader gp = r.sub("gp");
+  gp.integer("size", 0, 0, 10);
+  const std::string e = error_of([&] { gp.finish(); });
+  EXPECT_THAT(e, HasSubstr("cfg.toml:3"));
+  EXPECT_THAT(e, HasSubstr("gp.typo"));
+}
+
+TEST(ConfigReader, SyntaxErrorNamesTheLine) {
+  const std::string e = error_of([] { parse_toml_text("a = 1\nb = = 2\n", "bad.toml"); });
+  EXPECT_THAT(e, HasSubstr("bad.toml:2"));
+}
+
+TEST(ConfigReader, ChoiceAcceptsOnlyItsNames) {
+  enum class Mode { Plain, Corridor };
+  const toml::table t = parse_toml_text("scene = \"tunnel\"\n", "c.toml");
+  TableReader r(t, "c.toml");
+  const std::string e = error_of(
+      [&] { r.choice("scene", Mode::Plain, {{"plain", Mode::Plain}, {"corridor", Mode::Corridor}}); });
+  EXPECT_THAT(e, HasSubstr("must be one of plain, corridor"));
+}
+
+TEST(ConfigReader, OverridesSetNestedValues) {
+  toml::table t = parse_toml_text("[gp]\nsize = 3\n", "c.toml");
+  apply_override(t, "gp.size=5");
+  apply_override(t, "run.approach=gt");
+  apply_override(t, "run.rate = 0.25");
+  EXPECT_EQ(t.at_path("gp.size").value<std::int64_t>(), 5);
+  EXPECT_EQ(t.at_path("run.approach").value<std::string>(), "gt");
+  EXPECT_EQ(t.at_path("run.rate").value<double>(), 0.25);
+  EXPECT_THROW(apply_override(t, "novalue"), InputError);
+}
+
+}  // namespace
+}  // namespace snakebot

@@ -1,0 +1,46 @@
+// Under mpirun -n 2: rank 0 sends a message to rank 1, which sends it back changed; the waiting
+// side polls (receive_polling), as the master and the workers do.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "common/mpi_env.hpp"
+
+namespace {
+snakebot::MpiEnvironment* g_mpi = nullptr;
+
+TEST(MpiRoundTrip, MessageComesBackFromRankOne) {
+  ASSERT_EQ(g_mpi->size(), 2) << "run with exactly 2 ranks";
+  const std::string payload = "<genome version=\"1\"/>";
+  if (g_mpi->rank() == 0) {
+    ASSERT_TRUE(snakebot::send_bytes(1, 7, payload));
+    auto reply = snakebot::receive_polling(500, 30000);
+    ASSERT_TRUE(reply.has_value());
+    EXPECT_EQ(reply->source, 1);
+    EXPECT_EQ(reply->tag, 8);
+    EXPECT_EQ(std::string(reply->bytes.begin(), reply->bytes.end()), payload + "!");
+  } else {
+    auto msg = snakebot::receive_polling(500, 30000);
+    ASSERT_TRUE(msg.has_value());
+    EXPECT_EQ(msg->tag, 7);
+    ASSERT_TRUE(snakebot::send_bytes(0, 8, std::string(msg->bytes.begin(), msg->bytes.end()) + "!"));
+  }
+}
+
+TEST(MpiRoundTrip, ReceiveGivesUpAfterItsTimeout) {
+  // Nobody sends: both ranks must come back empty-handed, not hang.
+  EXPECT_FALSE(snakebot::receive_polling(1000, 50).has_value());
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  snakebot::MpiEnvironment mpi(&argc, &argv);
+  g_mpi = &mpi;
+  ::testing::InitGoogleTest(&argc, argv);
+  // Only rank 0 prints, but every rank's failures count in the exit code.
+  if (mpi.rank() != 0) {
+    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
+    delete listeners.Release(listeners.default_result_printer());
+  }
+  return RUN_ALL_TESTS();
+}
