@@ -1,0 +1,51 @@
+#include "common/trial_types.hpp"
+
+#include <array>
+#include <utility>
+
+namespace snakebot {
+
+namespace {
+constexpr std::array<std::pair<std::string_view, SceneKind>, 2> kSceneNames = {
+    {{"plain", SceneKind::Plain}, {"corridor", SceneKind::Corridor}}};
+constexpr std::array<std::pair<std::string_view, Terrain>, 2> kTerrainNames = {
+    {{"smooth", Terrain::Smooth}, {"rough", Terrain::Rough}}};
+constexpr std::array<std::pair<std::string_view, TrialStatus>, 3> kStatusNames = {
+    {{"ok", TrialStatus::Ok}, {"unstable", TrialStatus::Unstable}, {"error", TrialStatus::Error}}};
+
+template <class E, std::size_t N>
+std::string_view name_of(const std::array<std::pair<std::string_view, E>, N>& table, E e) {
+  for (const auto& [n, v] : table)
+    if (v == e) return n;
+  return "?";
+}
+
+template <class E, std::size_t N>
+std::optional<E> from_name(const std::array<std::pair<std::string_view, E>, N>& table,
+                           std::string_view n) {
+  for (const auto& [s, v] : table)
+    if (s == n) return v;
+  return std::nullopt;
+}
+}  // namespace
+
+std::string_view name(SceneKind k) {
+  return name_of(kSceneNames, k);
+}
+std::string_view name(Terrain t) {
+  return name_of(kTerrainNames, t);
+}
+std::string_view name(TrialStatus s) {
+  return name_of(kStatusNames, s);
+}
+std::optional<SceneKind> scene_kind_from_name(std::string_view n) {
+  return from_name(kSceneNames, n);
+}
+std::optional<Terrain> terrain_from_name(std::string_view n) {
+  return from_name(kTerrainNames, n);
+}
+std::optional<TrialStatus> trial_status_from_name(std::string_view n) {
+  return from_name(kStatusNames, n);
+}
+
+}  // namespace snakebot

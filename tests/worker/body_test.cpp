@@ -1,0 +1,121 @@
+#include "worker/body.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ode_fixture.hpp"
+#include "test_genomes.hpp"
+#include "worker/controller.hpp"
+#include "worker/scene.hpp"
+#include "worker/world.hpp"
+
+namespace snakebot {
+namespace {
+
+class BodyTest : public testing::OdeTest {
+ protected:
+  BodyTest() : world_(def_.physics) {
+    build_scene(world_, def_.scene, make_scene_layout(def_, SceneSpec{}));
+  }
+  // Steps `seconds` with the servos driven toward `desired` every sub-step.
+  void run(SnakeBody& body, const JointTargets& desired, double seconds) {
+    const int n = static_cast<int>(std::lround(seconds / def_.physics.substep_s()));
+    for (int i = 0; i < n; ++i) {
+      body.drive_servos(desired);
+      world_.step(def_.physics.substep_s());
+    }
+  }
+  SimDef def_;
+  SimWorld world_;
+};
+
+TEST_F(BodyTest, HasFifteenSpheresAndFourteenUniversalJoints) {
+  SnakeBody body(world_, def_.physics, stretched_pose(def_.physics, 0.1));
+  EXPECT_EQ(dSpaceGetNumGeoms(world_.snake_space()), 15);
+  for (int i = 0; i < kSegmentCount; ++i) {
+    EXPECT_EQ(dGeomGetClass(body.geom(i)), dSphereClass);
+    EXPECT_DOUBLE_EQ(dGeomSphereGetRadius(body.geom(i)), 0.03);
+    dMass m;
+    dBodyGetMass(body.segment(i), &m);
+    EXPECT_NEAR(m.mass, 0.15, 1e-12);
+  }
+  for (int j = 0; j < kJointCount; ++j) {
+    EXPECT_EQ(dJointGetType(body.joint(j)), dJointTypeUniversal);
+    EXPECT_EQ(dJointGetBody(body.joint(j), 0), body.segment(j));
+    EXPECT_EQ(dJointGetBody(body.joint(j), 1), body.segment(j + 1));
+    dVector3 axis;
+    dJointGetUniversalAxis1(body.joint(j), axis);
+    EXPECT_NEAR(axis[2], 1.0, 1e-12);  // vertical at rest: turns in the horizontal plane
+  }
+  // Stretched: 14 spacings of 7 cm plus two radii = 1.04 m end to end.
+  EXPECT_NEAR(body.position(0).y() - body.position(14).y(), 0.98, 1e-12);
+  EXPECT_NEAR(def_.physics.snake_length_m(), 1.04, 1e-12);
+}
+
+TEST_F(BodyTest, JointLimitsHoldUnderALargeCommand) {
+  SnakeBody body(world_, def_.physics, stretched_pose(def_.physics, 0.1));
+  JointTargets desired;
+  // Far beyond the +-45 degree stops, alternating sign so the body does not coil onto itself.
+  for (int j = 0; j < kJointCount; ++j) {
+    desired.horizontal[static_cast<std::size_t>(j)] = (j % 2 == 0 ? 3.0 : -3.0);
+    desired.vertical[static_cast<std::size_t>(j)] = (j % 2 == 0 ? -3.0 : 3.0);
+  }
+  double worst = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    run(body, desired, 0.05);
+    for (int j = 0; j < kJointCount; ++j) {
+      worst =
+          std::max({worst, std::abs(body.horizontal_angle(j)), std::abs(body.vertical_angle(j))});
+      EXPECT_LT(body.joint_gap(j), def_.physics.max_joint_gap_m);
+    }
+  }
+  EXPECT_LT(worst, def_.physics.joint_limit_rad + 0.05);  // soft stops: within 3 degrees
+  EXPECT_GT(worst, def_.physics.joint_limit_rad - 0.05);  // it did reach the stop
+}
+
+// The same through the genome: h = 10 cos(pi x index), alternating +-10 rad, v = -ADF.
+TEST_F(BodyTest, JointLimitsHoldUnderALargeGenomeOutput) {
+  using testing::k;
+  using testing::op;
+  Genome g;
+  g.horizontal =
+      testing::tree({op(Symbol::Mul), k(10.0), op(Symbol::Cos), op(Symbol::Mul),
+                     k(3.141592653589793 / def_.units.segment_id_rad), op(Symbol::SegmentId)});
+  g.vertical = testing::tree({op(Symbol::Sub), k(0.0), op(Symbol::Adf)});
+  Controller controller(g, def_.physics, def_.units);
+  SnakeBody body(world_, def_.physics, stretched_pose(def_.physics, 0.1));
+  JointTargets desired;
+  double worst = 0.0;
+  for (int step = 0; step < 100; ++step) {
+    controller.update(step * def_.physics.control_step_s, SegmentValues::Zero(), desired);
+    run(body, desired, def_.physics.control_step_s);
+    for (int j = 0; j < kJointCount; ++j)
+      worst =
+          std::max({worst, std::abs(body.horizontal_angle(j)), std::abs(body.vertical_angle(j))});
+  }
+  EXPECT_LT(worst, def_.physics.joint_limit_rad + 0.05);  // soft stops: within 3 degrees
+  EXPECT_GT(worst, def_.physics.joint_limit_rad - 0.05);
+}
+
+TEST_F(BodyTest, ServoFollowsAStep) {
+  SnakeBody body(world_, def_.physics, stretched_pose(def_.physics, 0.1));
+  JointTargets desired;
+  desired.horizontal[7] = 0.3;
+  desired.vertical[3] = -0.2;
+  run(body, desired, 0.5);
+  EXPECT_NEAR(body.horizontal_angle(7), 0.3, 0.02);
+  EXPECT_NEAR(body.vertical_angle(3), -0.2, 0.02);
+  EXPECT_NEAR(body.horizontal_angle(2), 0.0, 0.02);
+}
+
+TEST_F(BodyTest, PoseHashChangesWithThePose) {
+  SnakeBody a(world_, def_.physics, stretched_pose(def_.physics, 0.1));
+  const std::uint64_t before = a.pose_hash();
+  EXPECT_EQ(before, a.pose_hash());
+  dBodySetPosition(a.segment(3), 0.1, 0.0, 1.0);
+  EXPECT_NE(before, a.pose_hash());
+}
+
+}  // namespace
+}  // namespace snakebot

@@ -1,0 +1,105 @@
+#include "worker/scene.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "ode_fixture.hpp"
+#include "test_genomes.hpp"
+#include "worker/trial.hpp"
+
+namespace snakebot {
+namespace {
+
+SceneSpec corridor(Terrain terrain, std::uint64_t map_seed) {
+  return SceneSpec{SceneKind::Corridor, terrain, map_seed};
+}
+
+std::vector<BoxSpec> rough_boxes(const SceneLayout& l) {
+  std::vector<BoxSpec> out;
+  std::copy_if(l.boxes.begin(), l.boxes.end(), std::back_inserter(out),
+               [](const BoxSpec& b) { return b.kind == SurfaceKind::Rough; });
+  return out;
+}
+
+TEST(Scene, CorridorIsOneSnakeLengthWideAndSevenLong) {
+  const SimDef def;
+  const SceneLayout l = make_scene_layout(def, corridor(Terrain::Smooth, 0));
+  const double length = def.physics.snake_length_m();
+  EXPECT_DOUBLE_EQ(l.width_m, length);
+  EXPECT_DOUBLE_EQ(l.exit_x_m, 7.0 * length);
+  EXPECT_GT(l.lid_height_m, 0.0);
+  // 2 side walls + the closed end + 2 groups of 3 tall boxes.
+  EXPECT_EQ(l.boxes.size(), 9u);
+  // The second group ends where fitness reaches 100.
+  double group2_end = 0;
+  for (const BoxSpec& b : l.boxes)
+    if (b.centre_y_m < 0 && b.centre_x_m > 0.5 * l.exit_x_m && b.size_y_m < l.width_m)
+      group2_end = std::max(group2_end, b.centre_x_m + 0.5 * b.size_x_m);
+  EXPECT_NEAR(120.0 * (group2_end - l.start_x_m) / l.way_m(), 100.0, 1e-9);
+  // Tall boxes protrude 40% of the width.
+  EXPECT_NEAR(l.boxes[3].size_y_m, 0.4 * l.width_m, 1e-12);
+}
+
+TEST(Scene, PlainHasNoBoxesButTheSameAxisAndScale) {
+  const SimDef def;
+  const SceneLayout plain = make_scene_layout(def, SceneSpec{});
+  const SceneLayout corr = make_scene_layout(def, corridor(Terrain::Smooth, 0));
+  EXPECT_TRUE(plain.boxes.empty());
+  EXPECT_EQ(plain.lid_height_m, 0.0);
+  EXPECT_DOUBLE_EQ(plain.way_m(), corr.way_m());
+}
+
+TEST(Scene, RoughTerrainIsFixedByTheMapSeed) {
+  const SimDef def;
+  const auto a = rough_boxes(make_scene_layout(def, corridor(Terrain::Rough, 7)));
+  const auto b = rough_boxes(make_scene_layout(def, corridor(Terrain::Rough, 7)));
+  const auto c = rough_boxes(make_scene_layout(def, corridor(Terrain::Rough, 8)));
+  ASSERT_EQ(a.size(), 90u);
+  EXPECT_EQ(a, b);
+  ASSERT_EQ(c.size(), 90u);
+  EXPECT_NE(a, c);
+  EXPECT_TRUE(rough_boxes(make_scene_layout(def, corridor(Terrain::Smooth, 7))).empty());
+  const SceneLayout l = make_scene_layout(def, corridor(Terrain::Rough, 7));
+  for (const BoxSpec& box : a) {
+    EXPECT_GE(box.size_x_m, def.scene.rough_size_min_m);
+    EXPECT_LE(box.size_z_m, def.scene.rough_height_max_m);
+    EXPECT_LE(std::abs(box.centre_y_m), 0.5 * l.width_m);
+    EXPECT_GT(box.centre_x_m, l.start_x_m);
+    EXPECT_LT(box.centre_x_m, l.exit_x_m);
+  }
+}
+
+class WallTest : public testing::OdeTest {};
+
+// Strong gaits driven into the walls, the closed end and the boxes: every segment stays inside
+// the corridor at every control step.
+TEST_F(WallTest, TheSnakeStaysInsideTheCorridor) {
+  const SimDef def;
+  TrialRunner runner(def);
+  const SceneLayout l = make_scene_layout(def, corridor(Terrain::Rough, 3));
+  // The sidewinder, its mirror image (toward the closed end), and a full-amplitude gait.
+  Genome backward = testing::sidewinder();
+  backward.vertical.nodes[2].value = -backward.vertical.nodes[2].value;
+  backward.vertical.nodes[5].value = -backward.vertical.nodes[5].value;
+  Genome wild = testing::sidewinder();
+  wild.horizontal.nodes[1].value = 2.0;
+  wild.vertical =
+      testing::tree({testing::op(Symbol::Mul), testing::k(0.7), testing::op(Symbol::Adf)});
+  for (const Genome& g : {testing::sidewinder(), backward, wild}) {
+    TrajectoryRecorder rec;
+    const TrialResult r = runner.run(g, TrialSpec{corridor(Terrain::Rough, 3), 1}, &rec);
+    EXPECT_EQ(r.status, TrialStatus::Ok) << r.message;
+    double top = 0;
+    for (const TrajectoryRow& row : rec.rows())
+      for (const auto& p : row.segments) {
+        ASSERT_GT(p.x(), 0.0) << "behind the closed end at t = " << row.time_s;
+        ASSERT_LT(std::abs(p.y()), 0.5 * l.width_m) << "through a wall at t = " << row.time_s;
+        top = std::max(top, p.z());
+      }
+    EXPECT_LT(top, def.scene.wall_height_m);
+  }
+}
+
+}  // namespace
+}  // namespace snakebot

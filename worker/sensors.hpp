@@ -1,0 +1,48 @@
+// The laser range finders: one ray per segment, rigidly attached to it, all with the genome's
+// orientation, range and activation threshold.
+//
+// Ray: starts on the sphere's surface and points, in the segment's own frame, at angle
+// `orientation` from the joint's horizontal axis (perpendicular to the body, toward +x at rest)
+// toward the head (+y at rest); its length is the range.
+// Reading: 1 - d / range for the nearest hit at distance d <= range (1 at contact, -> 0 at the
+// range's end), 0 when nothing is in range. Rays see walls, the closed end, tall boxes and rough
+// terrain; they do not see the floor, the lid or the snake's own body.
+// Activation: segment i's sensor fires while the horizontal (axis 1) angle of joint min(i, 13) is
+// >= the threshold; an inactive sensor reads 0, as if nothing were in range.
+#pragma once
+
+#include <array>
+
+#include "common/genome.hpp"
+#include "common/tree_eval.hpp"
+#include "worker/body.hpp"
+#include "worker/world.hpp"
+
+namespace snakebot {
+
+class LrfArray {
+ public:
+  // Creates the 15 rays (in a space of their own, not collided by the physics step).
+  LrfArray(const LrfParams& params, const PhysicsDef& physics);
+  LrfArray(const LrfArray&) = delete;
+  LrfArray& operator=(const LrfArray&) = delete;
+
+  // Reads every sensor against the geoms of `targets`; returns how many were active and saw a hit.
+  int read(const SnakeBody& body, dSpaceID targets, SegmentValues& readings);
+
+  // Whether segment i's sensor is active for the body's current joint angles.
+  bool active(const SnakeBody& body, int segment) const;
+
+ private:
+  static void ray_callback(void* data, dGeomID a, dGeomID b);
+
+  LrfParams params_;
+  double range_m_;
+  double radius_m_;
+  Eigen::Vector3d direction_local_;  // unit ray direction in a segment's frame
+  SpacePtr space_;
+  std::array<dGeomID, kSegmentCount> rays_{};
+  double nearest_m_ = 0;  // scratch of the ray callback
+};
+
+}  // namespace snakebot

@@ -1,0 +1,154 @@
+#include "worker/trial.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "common/random.hpp"
+#include "worker/body.hpp"
+#include "worker/controller.hpp"
+#include "worker/scene.hpp"
+#include "worker/sensors.hpp"
+#include "worker/world.hpp"
+
+namespace snakebot {
+
+unsigned long ode_seed_of(std::uint64_t trial_seed) {
+  // ODE's generator keeps 32 bits of the seed.
+  return static_cast<unsigned long>(derive_seed(trial_seed, 0, 0, 0, StreamPurpose::TrialSeeds) &
+                                    0xffffffffULL);
+}
+
+namespace {
+
+std::string format(const char* fmt, double a, double b, double c) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  return buf;
+}
+
+// Why the body is unstable, or nothing if it is sound.
+std::optional<std::string> instability(const SnakeBody& body, const PhysicsDef& p, double t_s) {
+  for (int i = 0; i < kSegmentCount; ++i) {
+    const dReal* x = dBodyGetPosition(body.segment(i));
+    const dReal* v = dBodyGetLinearVel(body.segment(i));
+    const dReal* w = dBodyGetAngularVel(body.segment(i));
+    const Eigen::Vector3d pos(x[0], x[1], x[2]);
+    const Eigen::Vector3d vel(v[0], v[1], v[2]);
+    const Eigen::Vector3d ang(w[0], w[1], w[2]);
+    const double seg = static_cast<double>(i);
+    if (!pos.allFinite() || !vel.allFinite() || !ang.allFinite())
+      return format("t = %.2f s: segment %.0f has a non-finite state%.0s", t_s, seg, 0.0);
+    if (vel.norm() > p.max_speed_m_s)
+      return format("t = %.2f s: segment %.0f moves at %.3g m/s", t_s, seg, vel.norm());
+    if (ang.norm() > p.max_angular_speed_rad_s)
+      return format("t = %.2f s: segment %.0f spins at %.3g rad/s", t_s, seg, ang.norm());
+    if (pos.z() < p.min_height_m)
+      return format("t = %.2f s: segment %.0f sank to z = %.3g m", t_s, seg, pos.z());
+    if (std::abs(pos.x()) > p.max_extent_m || std::abs(pos.y()) > p.max_extent_m ||
+        pos.z() > p.max_extent_m)
+      return format("t = %.2f s: segment %.0f left the world (distance %.3g m)", t_s, seg,
+                    pos.norm());
+  }
+  for (int j = 0; j < kJointCount; ++j) {
+    const double gap = body.joint_gap(j);
+    if (!(gap <= p.max_joint_gap_m))
+      return format("t = %.2f s: joint %.0f pulled apart by %.3g m", t_s, static_cast<double>(j),
+                    gap);
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+TrialRunner::TrialRunner(const SimDef& def) : def_(def) {}
+
+TrialResult TrialRunner::run(const Genome& genome, const TrialSpec& spec, TrajectoryRecorder* rec) {
+  // A genome that cannot be evaluated is reported, not thrown: the worker must keep serving.
+  if (!genome.horizontal.well_formed() || !genome.vertical.well_formed()) {
+    TrialResult r;
+    r.status = TrialStatus::Error;
+    r.message = genome.horizontal.well_formed() ? "the vertical tree is malformed"
+                                                : "the horizontal tree is malformed";
+    return r;
+  }
+  try {
+    return simulate(&genome, spec, rec);
+  } catch (const std::exception& e) {
+    TrialResult r;
+    r.status = TrialStatus::Error;
+    r.message = e.what();
+    return r;
+  }
+}
+
+TrialResult TrialRunner::run_uncontrolled(const TrialSpec& spec) {
+  return simulate(nullptr, spec, nullptr);
+}
+
+TrialResult TrialRunner::simulate(const Genome* genome, const TrialSpec& spec,
+                                  TrajectoryRecorder* rec) {
+  const PhysicsDef& p = def_.physics;
+  const SceneLayout layout = make_scene_layout(def_, spec.scene);
+  SimWorld world(p);
+  build_scene(world, def_.scene, layout);
+
+  // The trial seed perturbs the stretched pose (if configured) and seeds ODE's generator.
+  SegmentPositions start = stretched_pose(p, layout.start_x_m);
+  if (p.initial_pose_noise_m > 0) {
+    Rng rng = derive_rng(spec.trial_seed, 0, 0, 1, StreamPurpose::TrialSeeds);
+    for (auto& s : start) {
+      s.x() += uniform(rng, -p.initial_pose_noise_m, p.initial_pose_noise_m);
+      s.y() += uniform(rng, -p.initial_pose_noise_m, p.initial_pose_noise_m);
+    }
+  }
+  dRandSetSeed(ode_seed_of(spec.trial_seed));
+  SnakeBody body(world, p, start);
+
+  std::optional<Controller> controller;
+  std::optional<LrfArray> lrf;
+  if (genome != nullptr) {
+    controller.emplace(*genome, p, def_.units);
+    if (controller->uses_lrf()) lrf.emplace(decode(genome->lrf), p);
+  }
+
+  const int steps = p.control_steps();
+  const double dt = p.substep_s();
+  const Eigen::Vector3d com0 = body.centre_of_mass();
+  if (rec != nullptr) {
+    rec->begin(steps);
+    rec->record(0, 0.0, body);
+  }
+  TrialResult r;
+  JointTargets desired;
+  SegmentValues readings = SegmentValues::Zero();
+  for (int step = 0; step < steps; ++step) {
+    const double t = step * p.control_step_s;
+    if (lrf) r.sensor_activations += lrf->read(body, world.static_space(), readings);
+    if (controller) controller->update(t, readings, desired);
+    for (int s = 0; s < p.substeps_per_control; ++s) {
+      body.drive_servos(desired);
+      world.step(dt);
+    }
+    const double t_end = (step + 1) * p.control_step_s;
+    if (auto why = instability(body, p, t_end)) {
+      r.status = TrialStatus::Unstable;
+      r.message = *why;
+      break;
+    }
+    const Eigen::Vector3d com = body.centre_of_mass();
+    r.progress_m = com.x() - com0.x();
+    r.distance_m = (com - com0).head<2>().norm();
+    r.peak_progress_m = std::max(r.peak_progress_m, r.progress_m);
+    r.control_steps = step + 1;
+    r.simulated_s = t_end;
+    if (rec != nullptr) rec->record(step + 1, t_end, body);
+  }
+  r.pose_hash = body.pose_hash();
+  r.fitness =
+      r.status == TrialStatus::Ok ? 120.0 * std::max(0.0, r.progress_m) / layout.way_m() : 0.0;
+  return r;
+}
+
+}  // namespace snakebot
