@@ -1,8 +1,8 @@
 #include <cstdio>
 
 #include <ode/ode.h>
-#include <pugixml.hpp>
 #include <spdlog/version.h>
+#include <pugixml.hpp>
 
 #include "app/commands.hpp"
 #include "worker/ode_handles.hpp"

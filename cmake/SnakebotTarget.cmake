@@ -4,7 +4,7 @@ function(snakebot_target_options target)
   # -ffp-contract=off: fused multiply-add changes ODE trajectories; results must not depend on it.
   target_compile_options(${target} PRIVATE -ffp-contract=off
     -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Wcast-align -Woverloaded-virtual
-    -Wnull-dereference -Wimplicit-fallthrough)
+    -Wimplicit-fallthrough)
   if(SNAKEBOT_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

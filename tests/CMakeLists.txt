@@ -24,15 +24,20 @@ snakebot_add_unit_tests(common_tests common snakebot_common)
 snakebot_add_unit_tests(worker_tests worker snakebot_worker)
 snakebot_add_unit_tests(master_tests master snakebot_master)
 
-# Multi-rank tests: each file in tests/mpi is one program run under mpiexec with a fixed rank count.
-function(snakebot_add_mpi_test name src ranks)
+# Multi-rank tests: each file in tests/mpi is one program, run under mpiexec once per rank count.
+function(snakebot_add_mpi_test name src)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE snakebot_master snakebot_worker GTest::gtest)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   snakebot_target_options(${name})
-  add_test(NAME ${name}_np${ranks}
-    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
-            ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${name}> ${MPIEXEC_POSTFLAGS})
-  set_tests_properties(${name}_np${ranks} PROPERTIES ENVIRONMENT "${SNAKEBOT_MPI_ENV}" TIMEOUT 120 LABELS mpi)
+  foreach(ranks ${ARGN})
+    add_test(NAME ${name}_np${ranks}
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+              ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${name}> ${MPIEXEC_POSTFLAGS})
+    set_tests_properties(${name}_np${ranks} PROPERTIES ENVIRONMENT "${SNAKEBOT_MPI_ENV}"
+      TIMEOUT 120 LABELS mpi)
+  endforeach()
 endfunction()
 
 snakebot_add_mpi_test(mpi_roundtrip_test mpi/roundtrip_test.cpp 2)
+snakebot_add_mpi_test(mpi_dispatch_test mpi/dispatch_test.cpp 2 4)

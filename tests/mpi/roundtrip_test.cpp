@@ -5,9 +5,10 @@
 #include <string>
 
 #include "common/mpi_env.hpp"
+#include "mpi/mpi_main.hpp"
 
 namespace {
-snakebot::MpiEnvironment* g_mpi = nullptr;
+using snakebot::testing::g_mpi;
 
 TEST(MpiRoundTrip, MessageComesBackFromRankOne) {
   ASSERT_EQ(g_mpi->size(), 2) << "run with exactly 2 ranks";
@@ -23,7 +24,8 @@ TEST(MpiRoundTrip, MessageComesBackFromRankOne) {
     auto msg = snakebot::receive_polling(500, 30000);
     ASSERT_TRUE(msg.has_value());
     EXPECT_EQ(msg->tag, 7);
-    ASSERT_TRUE(snakebot::send_bytes(0, 8, std::string(msg->bytes.begin(), msg->bytes.end()) + "!"));
+    ASSERT_TRUE(
+        snakebot::send_bytes(0, 8, std::string(msg->bytes.begin(), msg->bytes.end()) + "!"));
   }
 }
 
@@ -33,14 +35,4 @@ TEST(MpiRoundTrip, ReceiveGivesUpAfterItsTimeout) {
 }
 }  // namespace
 
-int main(int argc, char** argv) {
-  snakebot::MpiEnvironment mpi(&argc, &argv);
-  g_mpi = &mpi;
-  ::testing::InitGoogleTest(&argc, argv);
-  // Only rank 0 prints, but every rank's failures count in the exit code.
-  if (mpi.rank() != 0) {
-    auto& listeners = ::testing::UnitTest::GetInstance()->listeners();
-    delete listeners.Release(listeners.default_result_printer());
-  }
-  return RUN_ALL_TESTS();
-}
+SNAKEBOT_MPI_TEST_MAIN()

@@ -1,0 +1,31 @@
+#include "worker/serve.hpp"
+
+#include "common/envelope.hpp"
+#include "common/errors.hpp"
+#include "common/mpi_env.hpp"
+
+namespace snakebot {
+
+ServeOutcome serve_jobs(const RequestHandler& handler, int poll_interval_us) {
+  while (true) {
+    std::optional<Message> m = receive_polling(poll_interval_us);
+    if (!m) return ServeOutcome::LostMaster;
+    if (m->tag == static_cast<int>(MessageTag::Stop)) return ServeOutcome::Stopped;
+    if (m->tag != static_cast<int>(MessageTag::Job)) continue;
+    std::string reply;
+    std::uint64_t id = 0;
+    try {
+      Envelope e = open(m->bytes, "job message");
+      id = e.id;
+      reply = handler(e.payload);
+    } catch (const std::exception& ex) {
+      // A malformed envelope cannot be answered by id 0 meaningfully; the master rejects it
+      // and names this rank.
+      reply = std::string("error: ") + ex.what();
+    }
+    if (!send_bytes(0, static_cast<int>(MessageTag::Reply), seal(id, reply)))
+      return ServeOutcome::LostMaster;
+  }
+}
+
+}  // namespace snakebot

@@ -1,0 +1,21 @@
+// The worker ranks' loop: wait (without spinning) for a job from the master, run it, reply;
+// until the master says Stop.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace snakebot {
+
+// The handler turns a request into its reply and must not throw: it reports failures inside
+// the reply, so that no exception crosses an MPI call and the worker goes on.
+using RequestHandler = std::function<std::string(std::string_view request)>;
+
+enum class ServeOutcome { Stopped, LostMaster };
+
+// Serves jobs from rank 0 until Stop. SIGTERM/SIGUSR1 do not end the loop: the master, which
+// gets them too, finishes its batch and sends Stop, so every rank ends cleanly.
+ServeOutcome serve_jobs(const RequestHandler& handler, int poll_interval_us);
+
+}  // namespace snakebot
