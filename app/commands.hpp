@@ -11,5 +11,7 @@ namespace snakebot::app {
 using CommandRun = std::function<int()>;
 
 void add_version_command(CLI::App& app, CommandRun& run);
+// `snakebot show GENOME.xml [--raw]`: a genome's trees as infix and its decoded LRF parameters.
+void add_show_command(CLI::App& app, CommandRun& run);
 
 }  // namespace snakebot::app

@@ -1,0 +1,513 @@
+#include "common/genome_xml.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <charconv>
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+#include "common/errors.hpp"
+
+namespace snakebot {
+
+namespace {
+
+// Whether a <genome> element must carry its own version (standalone, embedded) or may inherit
+// the one of its <genomes> parent.
+enum class VersionRule : std::uint8_t { Required, Inherited };
+
+// Everything a reader needs to say where a problem is.
+struct ReadContext {
+  const std::string& source;
+  std::string_view text;
+  const GenomeRules& rules;
+
+  long line(const pugi::xml_node& node) const { return line_of_offset(text, node.offset_debug()); }
+  [[noreturn]] void fail(const pugi::xml_node& node, const std::string& what) const {
+    throw InputError(located(source, line(node), what));
+  }
+};
+
+// A short, printable excerpt of user text for an error message.
+std::string excerpt(std::string_view text) {
+  constexpr std::size_t kMax = 24;
+  std::string out;
+  for (char c : text.substr(0, kMax))
+    out += (c >= 0x20 && c < 0x7f) ? c : '?';
+  if (text.size() > kMax) out += "...";
+  return out;
+}
+
+// "<name>" of an element, printable.
+std::string element(const pugi::xml_node& node) {
+  std::string out(1, '<');
+  out += excerpt(node.name());
+  out += '>';
+  return out;
+}
+
+enum class NumberStatus : std::uint8_t { Ok, NotANumber, OutOfRange, NotFinite };
+
+// Parses the whole of `s` as a decimal double (std::from_chars: no sign '+', no spaces).
+NumberStatus parse_double(std::string_view s, double& out) {
+  const char* end = s.data() + s.size();
+  const auto [ptr, ec] = std::from_chars(s.data(), end, out, std::chars_format::general);
+  if (ec == std::errc::result_out_of_range) return NumberStatus::OutOfRange;
+  if (ec != std::errc() || ptr != end) return NumberStatus::NotANumber;
+  if (!std::isfinite(out)) return NumberStatus::NotFinite;
+  return NumberStatus::Ok;
+}
+
+double read_real(const ReadContext& ctx, const pugi::xml_node& node, const pugi::xml_attribute& a) {
+  double v = 0.0;
+  const std::string what =
+      element(node) + " attribute " + a.name() + "=\"" + excerpt(a.value()) + "\"";
+  switch (parse_double(a.value(), v)) {
+    case NumberStatus::Ok:
+      return v;
+    case NumberStatus::NotANumber:
+      ctx.fail(node, what + " is not a decimal number");
+    case NumberStatus::OutOfRange:
+      ctx.fail(node, what + " is out of the range of a double");
+    case NumberStatus::NotFinite:
+      ctx.fail(node, what + " is not finite");
+  }
+  ctx.fail(node, what + " is not a decimal number");
+}
+
+// Checks that `node` carries only attributes of `allowed`, each at most once.
+void check_attributes(const ReadContext& ctx, const pugi::xml_node& node,
+                      std::initializer_list<std::string_view> allowed) {
+  for (pugi::xml_attribute a = node.first_attribute(); a; a = a.next_attribute()) {
+    bool known = false;
+    for (std::string_view name : allowed)
+      known = known || name == a.name();
+    if (!known) {
+      std::string list;
+      for (std::string_view name : allowed)
+        list += (list.empty() ? "" : ", ") + std::string(name);
+      ctx.fail(node, element(node) + " has an unexpected attribute " + excerpt(a.name()) +
+                         (list.empty() ? " (it takes none)" : " (allowed: " + list + ")"));
+    }
+    for (pugi::xml_attribute b = a.next_attribute(); b; b = b.next_attribute())
+      if (std::strcmp(a.name(), b.name()) == 0)
+        ctx.fail(node, element(node) + " has attribute " + a.name() + " twice");
+  }
+}
+
+pugi::xml_attribute required_attribute(const ReadContext& ctx, const pugi::xml_node& node,
+                                       const char* name) {
+  pugi::xml_attribute a = node.attribute(name);
+  if (!a) ctx.fail(node, element(node) + " misses the attribute " + name);
+  return a;
+}
+
+// The element children of `node`; any text inside it is an error.
+std::vector<pugi::xml_node> element_children(const ReadContext& ctx, const pugi::xml_node& node) {
+  std::vector<pugi::xml_node> out;
+  for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) {
+    if (c.type() == pugi::node_element)
+      out.push_back(c);
+    else if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata)
+      ctx.fail(node, "unexpected text \"" + excerpt(c.value()) + "\" inside " + element(node));
+  }
+  return out;
+}
+
+std::string allowed_symbols(TreeRole role, Sensing sensing) {
+  std::string list;
+  for (std::size_t i = 0; i < kSymbolCount; ++i) {
+    const auto s = static_cast<Symbol>(i);
+    if (symbol_allowed(s, role, sensing))
+      list += (list.empty() ? "" : ", ") + std::string(symbol_name(s));
+  }
+  return list;
+}
+
+// Reads the expression under a <horizontal> or <vertical> element into prefix order, checking
+// names, arities, typing, constants and limits. Iterative: hostile nesting cannot exhaust the
+// stack.
+Tree read_tree(const ReadContext& ctx, const pugi::xml_node& holder, TreeRole role) {
+  check_attributes(ctx, holder, {});
+  const std::vector<pugi::xml_node> roots = element_children(ctx, holder);
+  if (roots.size() != 1)
+    ctx.fail(holder, element(holder) + " must hold exactly one expression, it holds " +
+                         std::to_string(roots.size()));
+  const std::string tree_name = std::string(role_name(role)) + " tree";
+  const TreeLimits& limits = ctx.rules.limits;
+
+  struct Pending {
+    pugi::xml_node node;
+    int depth;  // root = 1
+  };
+  std::vector<Pending> stack{{roots.front(), 1}};
+  Tree tree;
+  while (!stack.empty()) {
+    const Pending p = stack.back();
+    stack.pop_back();
+    const std::optional<Symbol> symbol = symbol_from_name(p.node.name());
+    if (!symbol)
+      ctx.fail(p.node, "unknown element " + element(p.node) + " in the " + tree_name +
+                           " (allowed: " + allowed_symbols(role, ctx.rules.sensing) + ")");
+    if (*symbol == Symbol::Adf && role != TreeRole::Vertical)
+      ctx.fail(p.node, "<adf/> is allowed only in the vertical tree");
+    if (*symbol == Symbol::Lrf && ctx.rules.sensing != Sensing::On)
+      ctx.fail(p.node, "<lrf/> (the LRF terminal) is not allowed: sensing is off (stage 1)");
+    if (p.depth > limits.max_depth)
+      ctx.fail(p.node, "the " + tree_name + " is deeper than the limit of " +
+                           std::to_string(limits.max_depth) + " levels");
+    if (tree.nodes.size() >= limits.max_size)
+      ctx.fail(p.node, "the " + tree_name + " has more than the limit of " +
+                           std::to_string(limits.max_size) + " nodes");
+
+    Node n{*symbol, 0.0};
+    if (*symbol == Symbol::Constant) {
+      check_attributes(ctx, p.node, {"value"});
+      n.value = read_real(ctx, p.node, required_attribute(ctx, p.node, "value"));
+    } else {
+      check_attributes(ctx, p.node, {});
+    }
+    const std::vector<pugi::xml_node> children = element_children(ctx, p.node);
+    const int want = arity(*symbol);
+    if (static_cast<int>(children.size()) != want)
+      ctx.fail(p.node, element(p.node) + " takes " + std::to_string(want) +
+                           (want == 1 ? " operand" : " operands") + ", it has " +
+                           std::to_string(children.size()));
+    tree.nodes.push_back(n);
+    // Children pushed last-first so that the first operand is read next (prefix order).
+    for (auto c = children.rbegin(); c != children.rend(); ++c)
+      stack.push_back({*c, p.depth + 1});
+  }
+  return tree;
+}
+
+std::uint8_t read_allele(const ReadContext& ctx, const pugi::xml_node& lrf, const char* name) {
+  const pugi::xml_attribute a = required_attribute(ctx, lrf, name);
+  const std::string_view s = a.value();
+  unsigned v = 0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size() || v > 255)
+    ctx.fail(lrf, "<lrf> attribute " + std::string(name) + "=\"" + excerpt(s) +
+                      "\" is not an allele (an integer 0..255)");
+  return static_cast<std::uint8_t>(v);
+}
+
+LrfChromosome read_lrf(const ReadContext& ctx, const pugi::xml_node& lrf) {
+  check_attributes(ctx, lrf, {"orientation", "range", "threshold"});
+  if (!element_children(ctx, lrf).empty())
+    ctx.fail(lrf, "<lrf> (the LRF chromosome) takes no elements inside it");
+  LrfChromosome c;
+  c[LrfAllele::Orientation] = read_allele(ctx, lrf, "orientation");
+  c[LrfAllele::Range] = read_allele(ctx, lrf, "range");
+  c[LrfAllele::Threshold] = read_allele(ctx, lrf, "threshold");
+  return c;
+}
+
+void check_version(const ReadContext& ctx, const pugi::xml_node& node, VersionRule rule) {
+  const pugi::xml_attribute a = node.attribute("version");
+  if (!a) {
+    if (rule == VersionRule::Inherited) return;
+    ctx.fail(node, element(node) + " misses the attribute version (this snakebot reads version " +
+                       std::to_string(kGenomeFormatVersion) + ")");
+  }
+  const std::string_view s = a.value();
+  int v = 0;
+  const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+  if (ec != std::errc() || ptr != s.data() + s.size())
+    ctx.fail(node, element(node) + " attribute version=\"" + excerpt(s) + "\" is not an integer");
+  if (v != kGenomeFormatVersion)
+    ctx.fail(node, "unsupported genome format version " + std::to_string(v) +
+                       " (this snakebot reads version " + std::to_string(kGenomeFormatVersion) +
+                       ")");
+}
+
+GenomeRecord read_genome_element(const ReadContext& ctx, const pugi::xml_node& g,
+                                 VersionRule rule) {
+  if (std::strcmp(g.name(), "genome") != 0) ctx.fail(g, "expected <genome>, found " + element(g));
+  check_attributes(ctx, g, {"version", "fitness", "label"});
+  check_version(ctx, g, rule);
+  GenomeRecord r;
+  if (const pugi::xml_attribute f = g.attribute("fitness")) r.fitness = read_real(ctx, g, f);
+  r.label = g.attribute("label").value();
+
+  // Exactly <lrf>, <horizontal>, <vertical>, in this order.
+  const std::vector<pugi::xml_node> parts = element_children(ctx, g);
+  constexpr std::array<const char*, 3> kParts = {"lrf", "horizontal", "vertical"};
+  for (std::size_t i = 0; i < kParts.size(); ++i) {
+    if (i >= parts.size()) ctx.fail(g, "<genome> misses <" + std::string(kParts[i]) + ">");
+    if (std::strcmp(parts[i].name(), kParts[i]) != 0)
+      ctx.fail(parts[i], "expected <" + std::string(kParts[i]) + "> as element " +
+                             std::to_string(i + 1) + " of <genome>, found <" +
+                             excerpt(parts[i].name()) + "> (order: lrf, horizontal, vertical)");
+  }
+  if (parts.size() > kParts.size())
+    ctx.fail(parts[kParts.size()], "unexpected element " + element(parts[kParts.size()]) +
+                                       " after <vertical> in <genome>");
+  r.genome.lrf = read_lrf(ctx, parts[0]);
+  r.genome.horizontal = read_tree(ctx, parts[1], TreeRole::Horizontal);
+  r.genome.vertical = read_tree(ctx, parts[2], TreeRole::Vertical);
+  return r;
+}
+
+// Parses `xml` into `doc` and returns its one root element.
+pugi::xml_node parse_document(pugi::xml_document& doc, std::string_view xml,
+                              const std::string& source) {
+  // pugixml would stop at a NUL and could accept a truncated prefix: refuse it outright.
+  if (const std::size_t nul = xml.find('\0'); nul != std::string_view::npos)
+    throw InputError(located(source, line_of_offset(xml, static_cast<std::ptrdiff_t>(nul)),
+                             "the document contains a NUL byte"));
+  const pugi::xml_parse_result r =
+      doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
+  if (!r)
+    throw InputError(located(source, line_of_offset(xml, r.offset),
+                             std::string("malformed XML: ") + r.description()));
+  pugi::xml_node root;
+  for (pugi::xml_node c = doc.first_child(); c; c = c.next_sibling()) {
+    if (c.type() != pugi::node_element) continue;
+    if (root)
+      throw InputError(located(source, line_of_offset(xml, c.offset_debug()),
+                               "a second root element " + element(c)));
+    root = c;
+  }
+  if (!root) throw InputError(located(source, 0, "no root element"));
+  return root;
+}
+
+std::vector<GenomeRecord> read_pool(const ReadContext& ctx, const pugi::xml_node& root) {
+  check_attributes(ctx, root, {"version"});
+  check_version(ctx, root, VersionRule::Required);
+  std::vector<GenomeRecord> out;
+  for (const pugi::xml_node& g : element_children(ctx, root))
+    out.push_back(read_genome_element(ctx, g, VersionRule::Inherited));
+  return out;
+}
+
+std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  const auto status = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(status))
+    throw InputError(located(path, 0, "cannot open: no such file"));
+  // A fifo or a device could block or never end.
+  if (!std::filesystem::is_regular_file(status))
+    throw InputError(located(path, 0, "not a regular file"));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(located(path, 0, std::string("cannot open: ") + std::strerror(errno)));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(located(path, 0, "cannot read"));
+  return std::move(text).str();
+}
+
+// Writes `text` to `path` through a temporary file in the same folder and a rename, so that a
+// reader never sees a half-written file.
+void write_text_file_atomically(const std::string& path, const std::string& text) {
+  static std::atomic<unsigned> counter{0};
+  const std::string tmp =
+      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
+  const auto failure = [&](const char* step) {
+    const std::string why = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    return RuntimeFailure(path + ": cannot write (" + step + "): " + why);
+  };
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw failure("open");
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      throw failure("write");
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) {
+    ::close(fd);
+    throw failure("fsync");
+  }
+  if (::close(fd) != 0) throw failure("close");
+  if (::rename(tmp.c_str(), path.c_str()) != 0) throw failure("rename");
+}
+
+struct StringWriter : pugi::xml_writer {
+  std::string out;
+  void write(const void* data, std::size_t size) override {
+    out.append(static_cast<const char*>(data), size);
+  }
+};
+
+std::string document_text(const pugi::xml_document& doc) {
+  StringWriter w;
+  doc.save(w, "  ", pugi::format_indent, pugi::encoding_utf8);
+  return std::move(w.out);
+}
+
+void add_declaration(pugi::xml_document& doc) {
+  pugi::xml_node decl = doc.append_child(pugi::node_declaration);
+  decl.append_attribute("version") = "1.0";
+  decl.append_attribute("encoding") = "UTF-8";
+}
+
+void append_tree(pugi::xml_node holder, const Tree& tree) {
+  // Each open element with the number of operands it still waits for.
+  struct Open {
+    pugi::xml_node node;
+    int owed;
+  };
+  std::vector<Open> open{{holder, 1}};
+  for (const Node& n : tree.nodes) {
+    Open& top = open.back();
+    pugi::xml_node e = top.node.append_child(std::string(symbol_name(n.symbol)).c_str());
+    --top.owed;
+    if (n.symbol == Symbol::Constant) e.append_attribute("value") = format_double(n.value).c_str();
+    if (arity(n.symbol) > 0)
+      open.push_back({e, arity(n.symbol)});
+    else
+      while (!open.empty() && open.back().owed == 0)
+        open.pop_back();
+  }
+}
+
+}  // namespace
+
+std::string format_double(double value) {
+  std::array<char, 32> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), value);
+  return std::string(buf.data(), r.ptr);
+}
+
+long line_of_offset(std::string_view text, std::ptrdiff_t offset) {
+  if (offset < 0 || static_cast<std::size_t>(offset) > text.size()) return 0;
+  long line = 1;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(offset); ++i)
+    if (text[i] == '\n') ++line;
+  return line;
+}
+
+void append_genome(pugi::xml_node parent, const GenomeRecord& record) {
+  // Typing holds in every stage (ADF only in the vertical tree); sensing and limits depend on
+  // the reader, so the writer lets them pass.
+  const GenomeRules writable{Sensing::On, TreeLimits{INT_MAX, SIZE_MAX}};
+  if (const auto problem = check_genome(record.genome, writable))
+    throw std::invalid_argument("cannot write a genome whose " + *problem);
+  if (record.fitness && !std::isfinite(*record.fitness))
+    throw std::invalid_argument("cannot write a non-finite fitness");
+
+  pugi::xml_node g = parent.append_child("genome");
+  g.append_attribute("version") = kGenomeFormatVersion;
+  if (record.fitness) g.append_attribute("fitness") = format_double(*record.fitness).c_str();
+  if (!record.label.empty()) g.append_attribute("label") = record.label.c_str();
+  pugi::xml_node lrf = g.append_child("lrf");
+  const LrfChromosome& c = record.genome.lrf;
+  lrf.append_attribute("orientation") = static_cast<unsigned>(c[LrfAllele::Orientation]);
+  lrf.append_attribute("range") = static_cast<unsigned>(c[LrfAllele::Range]);
+  lrf.append_attribute("threshold") = static_cast<unsigned>(c[LrfAllele::Threshold]);
+  append_tree(g.append_child("horizontal"), record.genome.horizontal);
+  append_tree(g.append_child("vertical"), record.genome.vertical);
+}
+
+void append_genome(pugi::xml_node parent, const Genome& genome) {
+  append_genome(parent, GenomeRecord{genome, std::nullopt, {}});
+}
+
+std::string genome_to_xml(const Genome& genome) {
+  pugi::xml_document doc;
+  add_declaration(doc);
+  append_genome(doc, genome);
+  return document_text(doc);
+}
+
+std::string genomes_to_xml(const std::vector<Genome>& genomes, const std::vector<double>* fitness) {
+  if (fitness && fitness->size() != genomes.size())
+    throw std::invalid_argument("genomes_to_xml: " + std::to_string(fitness->size()) +
+                                " fitness values for " + std::to_string(genomes.size()) +
+                                " genomes");
+  pugi::xml_document doc;
+  add_declaration(doc);
+  pugi::xml_node pool = doc.append_child("genomes");
+  pool.append_attribute("version") = kGenomeFormatVersion;
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    GenomeRecord r{genomes[i], std::nullopt, {}};
+    if (fitness) r.fitness = (*fitness)[i];
+    append_genome(pool, r);
+  }
+  return document_text(doc);
+}
+
+GenomeRecord genome_record_from_node(const pugi::xml_node& genome_element,
+                                     const std::string& source, std::string_view document_text,
+                                     const GenomeRules& rules) {
+  const ReadContext ctx{source, document_text, rules};
+  return read_genome_element(ctx, genome_element, VersionRule::Required);
+}
+
+Genome genome_from_node(const pugi::xml_node& genome_element, const std::string& source,
+                        std::string_view document_text, const GenomeRules& rules) {
+  return genome_record_from_node(genome_element, source, document_text, rules).genome;
+}
+
+Genome genome_from_xml(std::string_view xml, const std::string& source, const GenomeRules& rules) {
+  pugi::xml_document doc;
+  const pugi::xml_node root = parse_document(doc, xml, source);
+  const ReadContext ctx{source, xml, rules};
+  if (std::strcmp(root.name(), "genome") != 0)
+    ctx.fail(root, "the root element is " + element(root) + ", expected <genome>");
+  return read_genome_element(ctx, root, VersionRule::Required).genome;
+}
+
+std::vector<Genome> genomes_from_xml(std::string_view xml, const std::string& source,
+                                     const GenomeRules& rules) {
+  pugi::xml_document doc;
+  const pugi::xml_node root = parse_document(doc, xml, source);
+  const ReadContext ctx{source, xml, rules};
+  if (std::strcmp(root.name(), "genomes") != 0)
+    ctx.fail(root, "the root element is " + element(root) + ", expected <genomes>");
+  std::vector<Genome> out;
+  for (GenomeRecord& r : read_pool(ctx, root))
+    out.push_back(std::move(r.genome));
+  return out;
+}
+
+std::vector<GenomeRecord> genome_records_from_xml(std::string_view xml, const std::string& source,
+                                                  const GenomeRules& rules) {
+  pugi::xml_document doc;
+  const pugi::xml_node root = parse_document(doc, xml, source);
+  const ReadContext ctx{source, xml, rules};
+  if (std::strcmp(root.name(), "genomes") == 0) return read_pool(ctx, root);
+  if (std::strcmp(root.name(), "genome") == 0)
+    return {read_genome_element(ctx, root, VersionRule::Required)};
+  ctx.fail(root, "the root element is " + element(root) + ", expected <genome> or <genomes>");
+}
+
+Genome read_genome_file(const std::string& path, const GenomeRules& rules) {
+  return genome_from_xml(read_text_file(path), path, rules);
+}
+
+std::vector<Genome> read_genomes_file(const std::string& path, const GenomeRules& rules) {
+  return genomes_from_xml(read_text_file(path), path, rules);
+}
+
+std::vector<GenomeRecord> read_genome_records_file(const std::string& path,
+                                                   const GenomeRules& rules) {
+  return genome_records_from_xml(read_text_file(path), path, rules);
+}
+
+void write_genome_file(const std::string& path, const Genome& genome) {
+  write_text_file_atomically(path, genome_to_xml(genome));
+}
+
+void write_genomes_file(const std::string& path, const std::vector<Genome>& genomes,
+                        const std::vector<double>* fitness) {
+  write_text_file_atomically(path, genomes_to_xml(genomes, fitness));
+}
+
+}  // namespace snakebot

@@ -1,0 +1,73 @@
+// The genome's one file and wire form: XML, one element per node (README "Genome format",
+// schema configs/schema/genome.xsd). Writing is exact: constants are the shortest decimal that
+// reads back bit-identical. Reading checks the whole grammar (common/genome_rules.hpp) and throws
+// snakebot::InputError("source:line: what is wrong") on any violation or malformed XML.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <pugixml.hpp>
+
+#include "common/genome.hpp"
+#include "common/genome_rules.hpp"
+
+namespace snakebot {
+
+// The version this code writes and the only one it reads.
+inline constexpr int kGenomeFormatVersion = 1;
+
+// A genome with the informational attributes of its <genome> element.
+struct GenomeRecord {
+  Genome genome;
+  std::optional<double> fitness;  // attribute fitness (finite), if present
+  std::string label;              // attribute label, "" if absent
+};
+
+// A whole <genome version="1"> document.
+std::string genome_to_xml(const Genome& genome);
+// A whole <genomes version="1"> document, one <genome> per genome, each with fitness[i] if given.
+std::string genomes_to_xml(const std::vector<Genome>& genomes,
+                           const std::vector<double>* fitness = nullptr);
+
+// Parses a <genome> document; `source` names it in errors (a file name or "message from rank 3").
+Genome genome_from_xml(std::string_view xml, const std::string& source,
+                       const GenomeRules& rules = {});
+// Parses a <genomes> document (a pool or population), in file order.
+std::vector<Genome> genomes_from_xml(std::string_view xml, const std::string& source,
+                                     const GenomeRules& rules = {});
+// Parses either document kind into records (one record for a <genome> document).
+std::vector<GenomeRecord> genome_records_from_xml(std::string_view xml, const std::string& source,
+                                                  const GenomeRules& rules = {});
+
+// File forms of the above. Read errors name the file; a missing file is an InputError.
+Genome read_genome_file(const std::string& path, const GenomeRules& rules = {});
+std::vector<Genome> read_genomes_file(const std::string& path, const GenomeRules& rules = {});
+std::vector<GenomeRecord> read_genome_records_file(const std::string& path,
+                                                   const GenomeRules& rules = {});
+// Atomic writes (temporary file in the same folder, then rename); RuntimeFailure if impossible.
+void write_genome_file(const std::string& path, const Genome& genome);
+void write_genomes_file(const std::string& path, const std::vector<Genome>& genomes,
+                        const std::vector<double>* fitness = nullptr);
+
+// Embedding in other XML documents (checkpoints): appends <genome version="1"> to `parent`.
+// Throws std::invalid_argument for a genome that XML cannot represent (incomplete tree, unknown
+// symbol, non-finite constant, non-finite fitness).
+void append_genome(pugi::xml_node parent, const Genome& genome);
+void append_genome(pugi::xml_node parent, const GenomeRecord& record);
+// Reads a <genome> element of a document parsed from `document_text` (for line numbers; pass ""
+// if unknown). The element must carry version="1".
+Genome genome_from_node(const pugi::xml_node& genome_element, const std::string& source,
+                        std::string_view document_text, const GenomeRules& rules = {});
+GenomeRecord genome_record_from_node(const pugi::xml_node& genome_element,
+                                     const std::string& source, std::string_view document_text,
+                                     const GenomeRules& rules = {});
+
+// The shortest decimal that reads back bit-identical (std::to_chars), e.g. "0.1", "1e-300".
+std::string format_double(double value);
+// Line number (1-based) of byte `offset` in `text`; 0 if the offset is outside it.
+long line_of_offset(std::string_view text, std::ptrdiff_t offset);
+
+}  // namespace snakebot
