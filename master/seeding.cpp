@@ -1,0 +1,98 @@
+#include "master/seeding.hpp"
+
+#include <algorithm>
+#include <string>
+
+#include "common/errors.hpp"
+#include "master/initialisation.hpp"
+#include "master/primitives.hpp"
+#include "master/selection.hpp"
+#include "master/variation.hpp"
+
+namespace snakebot {
+
+std::string_view approach_name(Approach a) {
+  switch (a) {
+    case Approach::Canonical:
+      return "canonical";
+    case Approach::Seeding:
+      return "seeding";
+    case Approach::Gt:
+      return "gt";
+  }
+  return "?";
+}
+
+std::optional<Approach> approach_from_name(std::string_view name) {
+  for (Approach a : {Approach::Canonical, Approach::Seeding, Approach::Gt})
+    if (approach_name(a) == name) return a;
+  return std::nullopt;
+}
+
+std::vector<Genome> best_genomes(const std::vector<Genome>& population,
+                                 const std::vector<double>& fitness, std::size_t count) {
+  std::vector<Genome> out;
+  for (std::size_t i : elite_indices(fitness, count))
+    out.push_back(population[i]);
+  return out;
+}
+
+Tree gt_tree(const Tree& seed, TreeRole role, Sensing sensing, const GpDef& def, Rng& rng) {
+  Tree out;
+  out.nodes.push_back(random_function(2, rng));  // f: the control gene's root
+  out.nodes.insert(out.nodes.end(), seed.nodes.begin(), seed.nodes.end());  // A, intact
+  if (def.gt_control_depth > 0) {
+    out.nodes.push_back(random_function(2, rng));  // g
+    append_random_tree(out.nodes, role, sensing, def.gt_control_depth, InitMethod::Grow, false, def,
+                       rng);  // R
+  }
+  const Tree b = mutate_every_node(seed, role, sensing, def, rng);
+  out.nodes.insert(out.nodes.end(), b.nodes.begin(), b.nodes.end());  // B, the transposon
+  const TreeLimits& limits = limits_for(def, sensing);
+  if (!within(out, limits))
+    throw InputError(
+        "GT seeding: a seed's " + std::string(role_name(role)) + " tree of " +
+        std::to_string(seed.size()) + " nodes and depth " + std::to_string(seed.depth()) +
+        " gives C(A, B) of " + std::to_string(out.size()) + " nodes and depth " +
+        std::to_string(out.depth()) + ", beyond gp.max_size = " + std::to_string(limits.max_size) +
+        " / gp.max_depth = " + std::to_string(limits.max_depth) +
+        "; seeds must respect gp.sensorless_max_size / gp.sensorless_max_depth");
+  return out;
+}
+
+Genome gt_genome(const Genome& seed, Sensing sensing, const GpDef& def, Rng& rng) {
+  Genome g;
+  g.lrf = random_lrf(rng);
+  g.horizontal = gt_tree(seed.horizontal, TreeRole::Horizontal, sensing, def, rng);
+  g.vertical = gt_tree(seed.vertical, TreeRole::Vertical, sensing, def, rng);
+  return g;
+}
+
+std::vector<Genome> initial_population(Approach approach, const std::vector<Genome>& pool,
+                                       const GpDef& def, Sensing sensing, std::uint64_t run_seed,
+                                       std::uint32_t stage) {
+  std::vector<Genome> pop;
+  pop.reserve(def.population_size);
+  std::size_t copies = 0;
+  if (approach != Approach::Canonical) {
+    if (pool.empty())
+      throw InputError("approach \"" + std::string(approach_name(approach)) +
+                       "\" needs a seed pool, and the pool is empty");
+    copies = std::min({def.pool_size, pool.size(), def.population_size});
+    pop.assign(pool.begin(), pool.begin() + static_cast<long>(copies));
+  }
+  for (std::size_t i = copies; i < def.population_size; ++i) {
+    if (approach != Approach::Gt) {
+      pop.push_back(initial_individual(def, sensing, run_seed, stage, i));
+      continue;
+    }
+    Rng rng = derive_rng(run_seed, stage, 0, i, StreamPurpose::Seeding);
+    const std::size_t s = def.gt_seed_assignment == SeedAssignment::RoundRobin
+                              ? (i - copies) % copies
+                              : uniform_index(rng, copies);
+    pop.push_back(gt_genome(pool[s], sensing, def, rng));
+  }
+  return pop;
+}
+
+}  // namespace snakebot

@@ -1,0 +1,55 @@
+// The initial population of a stage, by one of the paper's three approaches ("Experimental
+// Cases"): canonical (all random), typical seeding (Figure 1, Stage 2a) and genetic transposition
+// (Figure 1, Stage 2b). Every individual comes from its own stream, derived from
+// (run seed, stage, generation 0, index), so the population does not depend on any order.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "common/genome.hpp"
+#include "common/random.hpp"
+#include "master/gp_def.hpp"
+
+namespace snakebot {
+
+enum class Approach : std::uint8_t {
+  Canonical,  // one stage from a random population
+  Seeding,    // stage 2 starts from the pool copied in unchanged plus random individuals
+  Gt,         // stage 2 starts from the pool copied in plus C(A, B) individuals built from it
+};
+
+std::string_view approach_name(Approach a);  // "canonical", "seeding", "gt"
+std::optional<Approach> approach_from_name(std::string_view name);
+
+// The `count` fittest genomes, best first (ties to the lower index): the pool a stage hands on.
+std::vector<Genome> best_genomes(const std::vector<Genome>& population,
+                                 const std::vector<double>& fitness, std::size_t count);
+
+// GT's C(A, B) for one tree of a seed: A is `seed` intact, B = mutate_every_node(seed) drawn from
+// the role's sets for `sensing` (so LRF can appear), and the control gene C is
+//   f(A, g(R, B))   with f, g uniform binary functions (+ - * /) and R a random "grow" tree of at
+//                   most GpDef::gt_control_depth levels, from the same sets;
+//   f(A, B)         when gt_control_depth is 0.
+// In prefix order: [f] [A ...] [g] [R ...] [B ...], so A starts at index 1.
+// Throws InputError if the result breaks limits_for(def, sensing) (the seed is too large).
+Tree gt_tree(const Tree& seed, TreeRole role, Sensing sensing, const GpDef& def, Rng& rng);
+
+// A GT individual: both trees by gt_tree(), a random LRF chromosome.
+Genome gt_genome(const Genome& seed, Sensing sensing, const GpDef& def, Rng& rng);
+
+// The initial population (GpDef::population_size individuals) of a stage:
+// - Canonical: every individual random (ramped half-and-half, initial_individual()).
+// - Seeding: the first min(pool_size, pool.size()) genomes of `pool` (best first) copied unchanged
+//   at indices 0.., the rest random as in Canonical.
+// - Gt: the same copies at indices 0..k-1; every other individual i is gt_genome() of one seed,
+//   chosen by GpDef::gt_seed_assignment (round robin: seed (i - k) mod k), from the stream
+//   derive_rng(run_seed, stage, 0, i, Seeding).
+// `pool` is ignored by Canonical; Seeding and Gt need a non-empty pool (else InputError).
+std::vector<Genome> initial_population(Approach approach, const std::vector<Genome>& pool,
+                                       const GpDef& def, Sensing sensing, std::uint64_t run_seed,
+                                       std::uint32_t stage);
+
+}  // namespace snakebot
