@@ -51,7 +51,7 @@ Tree gt_tree(const Tree& seed, TreeRole role, Sensing sensing, const GpDef& def,
   const TreeLimits& limits = limits_for(def, sensing);
   if (!within(out, limits))
     throw InputError(
-        "GT seeding: a seed's " + std::string(role_name(role)) + " tree of " +
+        "GT seeding: seed too large for GT: its " + std::string(role_name(role)) + " tree of " +
         std::to_string(seed.size()) + " nodes and depth " + std::to_string(seed.depth()) +
         " gives C(A, B) of " + std::to_string(out.size()) + " nodes and depth " +
         std::to_string(out.depth()) + ", beyond gp.max_size = " + std::to_string(limits.max_size) +
