@@ -88,7 +88,7 @@ void print_stage(const char* name, const StageReport& r) {
   const double bred = static_cast<double>(s.crossovers + s.copies);
   std::printf(
       "  %-8s best %9.4f  size %6.1f -> %6.1f (max %4zu)  depth %5.2f -> %5.2f (max %2d)  "
-      "rejected/crossover %.3f  crossover give-ups %.2f%%  mutation give-ups %zu/%zu  "
+      "rejected attempts/crossover %.3f  crossover give-ups %.2f%%  mutation give-ups %zu/%zu  "
       "offspring unchanged by limits %.2f%%\n",
       name, r.best, r.first.mean_tree_size, r.last.mean_tree_size, r.last.max_tree_size,
       r.first.mean_tree_depth, r.last.mean_tree_depth, r.last.max_tree_depth,
@@ -126,8 +126,8 @@ int main(int argc, char** argv) {
     const double us =
         std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
         reps;
-    std::printf("breed one generation of %zu (mean tree size %.1f): %.1f us  [%zu]\n",
-                def.population_size, mean_tree_size(pop), us, nodes % 10);
+    std::printf("breed one generation of %zu (mean tree size %.1f): %.1f us (%zu nodes made)\n",
+                def.population_size, mean_tree_size(pop), us, nodes);
     const auto t1 = std::chrono::steady_clock::now();
     for (int k = 0; k < 20; ++k) {
       const auto p = initial_population(Approach::Canonical, {}, def, Sensing::On,
@@ -198,10 +198,27 @@ int main(int argc, char** argv) {
     }
     std::vector<Genome> pop;
     std::vector<double> f;
-    const StageReport s2 = run_stage(initial_population(Approach::Gt, pool, def, Sensing::On, 5, 2),
-                                     def, Sensing::On, 5, 2, 10, &pop, &f);
     std::printf("stress %s (pool mean size %.1f):\n", v.name, mean_tree_size(pool));
-    print_stage("stage2gt", s2);
+    for (const int attempts : {def.max_attempts, 1}) {
+      GpDef d = def;
+      d.max_attempts = attempts;
+      const StageReport s2 = run_stage(initial_population(Approach::Gt, pool, d, Sensing::On, 5, 2),
+                                       d, Sensing::On, 5, 2, 10, &pop, &f);
+      std::printf("   max_attempts %d:", attempts);
+      print_stage("stage2gt", s2);
+    }
+    // Breeding time on trees of realistic stage-2 size (GT's initial population).
+    const std::vector<Genome> gt = initial_population(Approach::Gt, pool, def, Sensing::On, 6, 2);
+    const std::vector<double> gf = evaluate_all(gt);
+    const auto t0 = std::chrono::steady_clock::now();
+    const int reps = 50;
+    for (int k = 0; k < reps; ++k)
+      pop = next_generation(gt, gf, def, Sensing::On, 6, 2, static_cast<std::uint32_t>(k + 1));
+    std::printf(
+        "   breed one generation of %zu from GT (mean tree size %.1f): %.1f us\n", gt.size(),
+        mean_tree_size(gt),
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+            reps);
   }
   return 0;
 }
