@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
@@ -35,6 +36,9 @@ struct ReadContext {
   [[noreturn]] void fail(const pugi::xml_node& node, const std::string& what) const {
     throw InputError(located(source, line(node), what));
   }
+  [[noreturn]] void fail_at(std::ptrdiff_t offset, const std::string& what) const {
+    throw InputError(located(source, line_of_offset(text, offset), what));
+  }
 };
 
 // A short, printable excerpt of user text for an error message.
@@ -45,6 +49,13 @@ std::string excerpt(std::string_view text) {
     out += (c >= 0x20 && c < 0x7f) ? c : '?';
   if (text.size() > kMax) out += "...";
   return out;
+}
+
+std::string_view trimmed(std::string_view s) {
+  constexpr std::string_view kSpace = " \t\r\n";
+  const std::size_t first = s.find_first_not_of(kSpace);
+  if (first == std::string_view::npos) return {};
+  return s.substr(first, s.find_last_not_of(kSpace) - first + 1);
 }
 
 // "<name>" of an element, printable.
@@ -117,8 +128,14 @@ std::vector<pugi::xml_node> element_children(const ReadContext& ctx, const pugi:
   for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) {
     if (c.type() == pugi::node_element)
       out.push_back(c);
-    else if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata)
-      ctx.fail(node, "unexpected text \"" + excerpt(c.value()) + "\" inside " + element(node));
+    else if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
+      // Point at the text itself, not at the whitespace that leads to it.
+      const std::string_view text = c.value();
+      const std::size_t lead = std::min(text.find_first_not_of(" \t\r\n"), text.size());
+      const std::ptrdiff_t at = c.offset_debug();
+      ctx.fail_at(at < 0 ? at : at + static_cast<std::ptrdiff_t>(lead),
+                  "unexpected text \"" + excerpt(trimmed(text)) + "\" inside " + element(node));
+    }
   }
   return out;
 }

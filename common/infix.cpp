@@ -71,13 +71,11 @@ Printed print(const Tree& t, std::size_t i) {
       const Symbol ls = t.nodes[i + 1].symbol;
       const Symbol rs = t.nodes[right_at].symbol;
       const int p = precedence(n.symbol);
-      // The right operand of an equal-precedence operator keeps its parentheses unless both are
-      // the same associative operator (a + (b + c)); a negative right constant gets them too.
+      // Floating-point sums and products are not associative: a right operand of equal
+      // precedence keeps its parentheses (a + (b + c)), and so does a negative right constant.
       const bool left_parens = precedence(ls) < p;
       const bool right_parens =
-          precedence(rs) < p ||
-          (precedence(rs) == p && !(rs == n.symbol && (rs == Symbol::Add || rs == Symbol::Mul))) ||
-          (rs == Symbol::Constant && std::signbit(t.nodes[right_at].value));
+          precedence(rs) <= p || (rs == Symbol::Constant && std::signbit(t.nodes[right_at].value));
       std::string s = left_parens ? "(" + left.text + ")" : std::move(left.text);
       s += operator_text(n.symbol);
       s += right_parens ? "(" + right.text + ")" : right.text;

@@ -10,7 +10,8 @@ namespace snakebot {
 
 // Infix text of a well-formed tree, e.g. "0.45 * sin(segment_id + time)". Binary operators are
 // + - * / ("/" is the protected division of the GP: 1 where |divisor| < kDivisionGuard);
-// parentheses only where precedence or a non-associative operator needs them.
+// parentheses where precedence needs them and around a right operand of equal precedence
+// (floating-point a + (b + c) is not (a + b) + c).
 std::string to_infix(const Tree& tree);
 
 // What the simplifier assumes of the terminals time, segment_id and lrf: finite, with magnitude

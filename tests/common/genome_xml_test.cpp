@@ -1,0 +1,479 @@
+#include "common/genome_xml.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "common/errors.hpp"
+#include "common/random_genome.hpp"
+
+namespace snakebot {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::StartsWith;
+
+constexpr const char* kExample = R"(<?xml version="1.0" encoding="UTF-8"?>
+<genome version="1">
+  <lrf orientation="128" range="64" threshold="0"/>   <!-- three 8-bit alleles -->
+  <horizontal>
+    <mul><const value="0.45"/><sin><add><segment_id/><time/></add></sin></mul>
+  </horizontal>
+  <vertical>
+    <mul><const value="0.5"/><adf/></mul>
+  </vertical>
+</genome>
+)";
+
+// A document with one line per part, so that errors have known lines: the root on line 2, <lrf>
+// on 3, the horizontal expression on 5, the vertical one on 8.
+std::string document(const std::string& horizontal = "<time/>",
+                     const std::string& vertical = "<adf/>",
+                     const std::string& lrf = R"(<lrf orientation="1" range="2" threshold="3"/>)",
+                     const std::string& root_attributes = R"(version="1")") {
+  return "<?xml version=\"1.0\"?>\n<genome " + root_attributes + ">\n  " + lrf +
+         "\n  <horizontal>\n    " + horizontal + "\n  </horizontal>\n  <vertical>\n    " +
+         vertical + "\n  </vertical>\n</genome>\n";
+}
+
+// The message of the InputError that reading `xml` throws ("" if it does not throw).
+std::string read_error(const std::string& xml, const GenomeRules& rules = {}) {
+  try {
+    genome_from_xml(xml, "g.xml", rules);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+#define EXPECT_READ_ERROR(xml, line, what)                                             \
+  do {                                                                                 \
+    const std::string message = read_error(xml);                                       \
+    EXPECT_THAT(message, StartsWith("g.xml:" + std::to_string(line) + ": ")) << (xml); \
+    EXPECT_THAT(message, HasSubstr(what));                                             \
+  } while (0)
+
+TEST(GenomeXml, ReadsTheAgreedExample) {
+  const Genome g = genome_from_xml(kExample, "example");
+  EXPECT_EQ(g.lrf.alleles, (std::array<std::uint8_t, 3>{128, 64, 0}));
+  const Tree h{{{Symbol::Mul},
+                {Symbol::Constant, 0.45},
+                {Symbol::Sin},
+                {Symbol::Add},
+                {Symbol::SegmentId},
+                {Symbol::Time}}};
+  const Tree v{{{Symbol::Mul}, {Symbol::Constant, 0.5}, {Symbol::Adf}}};
+  EXPECT_EQ(g.horizontal, h);
+  EXPECT_EQ(g.vertical, v);
+}
+
+TEST(GenomeXml, WritesOneElementPerNodeWithVersion) {
+  const Genome g = genome_from_xml(kExample, "example");
+  const std::string xml = genome_to_xml(g);
+  EXPECT_THAT(xml,
+              StartsWith("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<genome version=\"1\">"));
+  EXPECT_THAT(xml, HasSubstr("<lrf orientation=\"128\" range=\"64\" threshold=\"0\" />"));
+  EXPECT_THAT(xml, HasSubstr("<const value=\"0.45\" />"));
+  EXPECT_THAT(xml, HasSubstr("<segment_id />"));
+}
+
+TEST(GenomeXml, AwkwardConstantsRoundTripBitIdentical) {
+  const double ulp_below_two = std::nextafter(2.0, 0.0);
+  const std::vector<double> values = {0.1,
+                                      1e-300,
+                                      ulp_below_two,
+                                      2.0 - std::numeric_limits<double>::epsilon(),
+                                      5e-324,
+                                      std::numeric_limits<double>::min(),
+                                      std::numeric_limits<double>::max(),
+                                      -std::numeric_limits<double>::max(),
+                                      -0.0,
+                                      1.0 / 3.0,
+                                      0.1 + 0.2,
+                                      std::nextafter(0.45, 1.0)};
+  for (double v : values) {
+    Genome g;
+    g.horizontal = Tree{{{Symbol::Constant, v}}};
+    g.vertical = Tree{{{Symbol::Mul}, {Symbol::Constant, v}, {Symbol::Adf}}};
+    const std::string xml = genome_to_xml(g);
+    const Genome back = genome_from_xml(xml, "roundtrip");
+    EXPECT_TRUE(testing::bit_identical(g, back)) << format_double(v) << "\n" << xml;
+  }
+  EXPECT_EQ(format_double(0.1), "0.1");
+  EXPECT_EQ(format_double(1e-300), "1e-300");
+  EXPECT_EQ(format_double(ulp_below_two), "1.9999999999999998");
+  EXPECT_EQ(format_double(-0.0), "-0");
+}
+
+TEST(GenomeXml, RandomGenomesRoundTripBitIdenticalAndTextStable) {
+  Rng rng = derive_rng(4, 0, 0, 0, StreamPurpose::Test);
+  for (int i = 0; i < 300; ++i) {
+    const Genome g = testing::random_genome(rng, 1 + static_cast<int>(i % 12));
+    const std::string xml = genome_to_xml(g);
+    const Genome back = genome_from_xml(xml, "random", GenomeRules{Sensing::On, {20, 10000}});
+    ASSERT_TRUE(testing::bit_identical(g, back)) << xml;
+    EXPECT_EQ(genome_to_xml(back), xml);
+  }
+}
+
+TEST(GenomeXml, PoolRoundTripWithFitnessAndRecords) {
+  Rng rng = derive_rng(5, 0, 0, 0, StreamPurpose::Test);
+  std::vector<Genome> pool;
+  for (int i = 0; i < 7; ++i)
+    pool.push_back(testing::random_genome(rng, 6));
+  const std::vector<double> fitness = {1.5, 0.1, -2.0, 0.0, 1e-300, 3.25, 7.0};
+  const std::string xml = genomes_to_xml(pool, &fitness);
+  const std::vector<Genome> back = genomes_from_xml(xml, "pool");
+  ASSERT_EQ(back.size(), pool.size());
+  for (std::size_t i = 0; i < pool.size(); ++i)
+    EXPECT_TRUE(testing::bit_identical(back[i], pool[i]));
+  const std::vector<GenomeRecord> records = genome_records_from_xml(xml, "pool");
+  ASSERT_EQ(records.size(), pool.size());
+  for (std::size_t i = 0; i < pool.size(); ++i) {
+    ASSERT_TRUE(records[i].fitness.has_value());
+    EXPECT_EQ(*records[i].fitness, fitness[i]);
+  }
+  EXPECT_TRUE(genomes_from_xml(genomes_to_xml({}), "empty").empty());
+}
+
+TEST(GenomeXml, LabelAndFitnessOfARecord) {
+  pugi::xml_document doc;
+  GenomeRecord r{genome_from_xml(kExample, "example"), 0.75, "a <tricky> & \"quoted\" label"};
+  append_genome(doc, r);
+  std::ostringstream text;
+  doc.save(text);
+  const std::vector<GenomeRecord> back = genome_records_from_xml(text.str(), "record");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].genome, r.genome);
+  EXPECT_EQ(back[0].fitness, 0.75);
+  EXPECT_EQ(back[0].label, r.label);
+}
+
+TEST(GenomeXml, EmbeddedGenomeErrorsNameTheLineOfTheWholeDocument) {
+  const std::string checkpoint = "<checkpoint generation=\"3\">\n  <population>\n" +
+                                 std::string(kExample).substr(39) +
+                                 "  </population>\n</checkpoint>\n";
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(checkpoint.c_str()));
+  const pugi::xml_node g = doc.child("checkpoint").child("population").child("genome");
+  EXPECT_EQ(genome_from_node(g, "ckpt.xml", checkpoint), genome_from_xml(kExample, "example"));
+
+  std::string bad = checkpoint;
+  bad.replace(bad.find("<adf/>"), 6, "<tan/>");
+  pugi::xml_document bad_doc;
+  ASSERT_TRUE(bad_doc.load_string(bad.c_str()));
+  const pugi::xml_node bg = bad_doc.child("checkpoint").child("population").child("genome");
+  try {
+    genome_from_node(bg, "ckpt.xml", bad);
+    FAIL() << "accepted <tan/>";
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), StartsWith("ckpt.xml:9: unknown element <tan>"));
+  }
+}
+
+TEST(GenomeXml, FilesAreWrittenAtomicallyAndRead) {
+  const auto dir = std::filesystem::temp_directory_path() /
+                   (std::string("snakebot_genome_xml_test_") + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const Genome g = genome_from_xml(kExample, "example");
+  const std::string path = (dir / "g.xml").string();
+  write_genome_file(path, g);
+  write_genome_file(path, g);  // replacing an existing file
+  EXPECT_EQ(read_genome_file(path), g);
+  write_genomes_file((dir / "pool.xml").string(), {g, g});
+  EXPECT_EQ(read_genomes_file((dir / "pool.xml").string()).size(), 2u);
+  // Only the two files: no temporary file left behind.
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 2);
+  EXPECT_THROW(write_genome_file((dir / "no" / "such" / "dir.xml").string(), g), RuntimeFailure);
+  try {
+    read_genome_file((dir / "missing.xml").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("missing.xml: cannot open"));
+  }
+  try {
+    read_genome_file(dir.string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("not a regular file"));
+  }
+  std::ofstream(dir / "bad.xml") << document("<add><time/></add>");
+  try {
+    read_genome_file((dir / "bad.xml").string());
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), StartsWith((dir / "bad.xml").string() + ":5: <add> takes 2 operands"));
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(GenomeXml, WriterRefusesWhatItCouldNotReadBack) {
+  Genome g = genome_from_xml(kExample, "example");
+  Genome adf_in_horizontal = g;
+  adf_in_horizontal.horizontal = Tree{{{Symbol::Adf}}};
+  EXPECT_THROW(genome_to_xml(adf_in_horizontal), std::invalid_argument);
+  Genome incomplete = g;
+  incomplete.vertical = Tree{{{Symbol::Add}, {Symbol::Time}}};
+  EXPECT_THROW(genome_to_xml(incomplete), std::invalid_argument);
+  Genome nan_constant = g;
+  nan_constant.horizontal = Tree{{{Symbol::Constant, std::nan("")}}};
+  EXPECT_THROW(genome_to_xml(nan_constant), std::invalid_argument);
+  const std::vector<double> bad_fitness = {std::numeric_limits<double>::infinity()};
+  EXPECT_THROW(genomes_to_xml({g}, &bad_fitness), std::invalid_argument);
+  const std::vector<double> too_few = {};
+  EXPECT_THROW(genomes_to_xml({g}, &too_few), std::invalid_argument);
+}
+
+// ---- one test per rule: the message names the line and what is wrong ----
+
+TEST(GenomeXmlRules, ValidDocumentOfTheHelperReads) {
+  EXPECT_EQ(read_error(document()), "");
+}
+
+TEST(GenomeXmlRules, UnknownElement) {
+  EXPECT_READ_ERROR(document("<tan><time/></tan>"), 5, "unknown element <tan> in the horizontal");
+  EXPECT_READ_ERROR(document("<time/>", "<add><pi/><x:adf/></add>"), 8, "unknown element <x:adf>");
+}
+
+TEST(GenomeXmlRules, Arity) {
+  EXPECT_READ_ERROR(document("<add><time/></add>"), 5, "<add> takes 2 operands, it has 1");
+  EXPECT_READ_ERROR(document("<div><time/><pi/><pi/></div>"), 5,
+                    "<div> takes 2 operands, it has 3");
+  EXPECT_READ_ERROR(document("<sin><time/><pi/></sin>"), 5, "<sin> takes 1 operand, it has 2");
+  EXPECT_READ_ERROR(document("<cos/>"), 5, "<cos> takes 1 operand, it has 0");
+  EXPECT_READ_ERROR(document("<time><pi/></time>"), 5, "<time> takes 0 operands, it has 1");
+  EXPECT_READ_ERROR(document("<time/>", "<const value=\"1\"><pi/></const>"), 8,
+                    "<const> takes 0 operands");
+}
+
+TEST(GenomeXmlRules, AdfOnlyInTheVerticalTree) {
+  EXPECT_READ_ERROR(document("<sub><time/><adf/></sub>"), 5,
+                    "<adf/> is allowed only in the vertical tree");
+  EXPECT_EQ(read_error(document("<time/>", "<sub><time/><adf/></sub>")), "");
+}
+
+TEST(GenomeXmlRules, LrfTerminalOnlyWhereSensingIsOn) {
+  const std::string xml = document("<mul><lrf/><pi/></mul>", "<lrf/>");
+  EXPECT_EQ(read_error(xml, GenomeRules{Sensing::On, {}}), "");
+  const std::string message = read_error(xml, GenomeRules{Sensing::Off, {}});
+  EXPECT_THAT(message, StartsWith("g.xml:5: <lrf/> (the LRF terminal) is not allowed"));
+  EXPECT_THAT(message, HasSubstr("sensing is off"));
+  EXPECT_THAT(read_error(document("<time/>", "<lrf/>"), GenomeRules{Sensing::Off, {}}),
+              StartsWith("g.xml:8: "));
+}
+
+TEST(GenomeXmlRules, Constants) {
+  EXPECT_READ_ERROR(document("<const/>"), 5, "<const> misses the attribute value");
+  EXPECT_READ_ERROR(document("<const value=\"abc\"/>"), 5, "value=\"abc\" is not a decimal number");
+  EXPECT_READ_ERROR(document("<const value=\"0.5x\"/>"), 5, "value=\"0.5x\" is not a decimal");
+  EXPECT_READ_ERROR(document("<const value=\"1e\"/>"), 5, "is not a decimal number");
+  EXPECT_READ_ERROR(document("<const value=\"+1\"/>"), 5, "is not a decimal number");
+  EXPECT_READ_ERROR(document("<const value=\" 1\"/>"), 5, "is not a decimal number");
+  EXPECT_READ_ERROR(document("<const value=\"\"/>"), 5, "is not a decimal number");
+  EXPECT_READ_ERROR(document("<const value=\"0x10\"/>"), 5, "is not a decimal number");
+  EXPECT_READ_ERROR(document("<const value=\"1e400\"/>"), 5, "is out of the range of a double");
+  EXPECT_READ_ERROR(document("<const value=\"1e-400\"/>"), 5, "is out of the range of a double");
+  EXPECT_READ_ERROR(document("<const value=\"nan\"/>"), 5, "value=\"nan\" is not finite");
+  EXPECT_READ_ERROR(document("<const value=\"-inf\"/>"), 5, "value=\"-inf\" is not finite");
+  EXPECT_READ_ERROR(document("<const value=\"1\" scale=\"2\"/>"), 5,
+                    "<const> has an unexpected attribute scale (allowed: value)");
+  EXPECT_READ_ERROR(document("<const value=\"1\" value=\"2\"/>"), 5,
+                    "<const> has attribute value twice");
+}
+
+TEST(GenomeXmlRules, AttributesOnOtherNodes) {
+  EXPECT_READ_ERROR(document("<sin weight=\"2\"><pi/></sin>"), 5,
+                    "<sin> has an unexpected attribute weight (it takes none)");
+  EXPECT_READ_ERROR(document("<pi value=\"3\"/>"), 5, "<pi> has an unexpected attribute value");
+}
+
+TEST(GenomeXmlRules, TextInsideElements) {
+  EXPECT_READ_ERROR(document("<add><time/>1<pi/></add>"), 5, "unexpected text \"1\" inside <add>");
+  EXPECT_READ_ERROR(document("<add><time/><![CDATA[x]]><pi/></add>"), 5,
+                    "unexpected text \"x\" inside <add>");
+}
+
+TEST(GenomeXmlRules, DepthLimit) {
+  // 17 nested levels are allowed, 18 are not; the error names the line of the 18th level.
+  std::string deep;
+  for (int i = 0; i < 16; ++i)
+    deep += "<sin>";
+  std::string ok_closed = deep + "<time/>";
+  for (int i = 0; i < 16; ++i)
+    ok_closed += "</sin>";
+  EXPECT_EQ(read_error(document(ok_closed)), "");
+  std::string too_deep = deep + "<sin>\n<time/></sin>";
+  for (int i = 0; i < 16; ++i)
+    too_deep += "</sin>";
+  EXPECT_READ_ERROR(document(too_deep), 6, "the horizontal tree is deeper than the limit of 17");
+  GenomeRules shallow;
+  shallow.limits.max_depth = 3;
+  EXPECT_THAT(read_error(document("<time/>", "<sin><cos><sin><adf/></sin></cos></sin>"), shallow),
+              StartsWith("g.xml:8: the vertical tree is deeper than the limit of 3 levels"));
+}
+
+TEST(GenomeXmlRules, SizeLimit) {
+  GenomeRules small;
+  small.limits.max_size = 4;
+  EXPECT_EQ(read_error(document("<add><time/><sin><pi/></sin></add>"), small), "");
+  EXPECT_THAT(read_error(document("<add><time/><sub><pi/>\n<pi/></sub></add>"), small),
+              StartsWith("g.xml:6: the horizontal tree has more than the limit of 4 nodes"));
+}
+
+TEST(GenomeXmlRules, HostileNestingIsRejectedWithoutExhaustingTheStack) {
+  std::string deep;
+  for (int i = 0; i < 200000; ++i)
+    deep += "<sin>";
+  deep += "<time/>";
+  for (int i = 0; i < 200000; ++i)
+    deep += "</sin>";
+  EXPECT_READ_ERROR(document(deep), 5, "deeper than the limit of 17");
+  GenomeRules unlimited;
+  unlimited.limits = TreeLimits{1 << 30, std::size_t{1} << 30};
+  EXPECT_EQ(read_error(document(deep), unlimited), "");
+}
+
+TEST(GenomeXmlRules, Version) {
+  EXPECT_READ_ERROR(
+      document("<time/>", "<adf/>", R"(<lrf orientation="1" range="2" threshold="3"/>)", ""), 2,
+      "<genome> misses the attribute version");
+  EXPECT_READ_ERROR(document("<time/>", "<adf/>",
+                             R"(<lrf orientation="1" range="2" threshold="3"/>)", "version=\"2\""),
+                    2, "unsupported genome format version 2 (this snakebot reads version 1)");
+  EXPECT_READ_ERROR(
+      document("<time/>", "<adf/>", R"(<lrf orientation="1" range="2" threshold="3"/>)",
+               "version=\"one\""),
+      2, "version=\"one\" is not an integer");
+}
+
+TEST(GenomeXmlRules, RootAttributes) {
+  const std::string lrf = R"(<lrf orientation="1" range="2" threshold="3"/>)";
+  EXPECT_EQ(
+      read_error(document("<time/>", "<adf/>", lrf, R"(version="1" fitness="-3.5" label="x")")),
+      "");
+  EXPECT_READ_ERROR(
+      document("<time/>", "<adf/>", lrf, R"(version="1" colour="red")"), 2,
+      "<genome> has an unexpected attribute colour (allowed: version, fitness, label)");
+  EXPECT_READ_ERROR(document("<time/>", "<adf/>", lrf, R"(version="1" fitness="good")"), 2,
+                    "<genome> attribute fitness=\"good\" is not a decimal number");
+  EXPECT_READ_ERROR(document("<time/>", "<adf/>", lrf, R"(version="1" fitness="inf")"), 2,
+                    "is not finite");
+}
+
+TEST(GenomeXmlRules, Alleles) {
+  EXPECT_READ_ERROR(document("<time/>", "<adf/>", R"(<lrf orientation="1" range="2"/>)"), 3,
+                    "<lrf> misses the attribute threshold");
+  EXPECT_READ_ERROR(
+      document("<time/>", "<adf/>", R"(<lrf orientation="256" range="2" threshold="3"/>)"), 3,
+      "<lrf> attribute orientation=\"256\" is not an allele (an integer 0..255)");
+  EXPECT_READ_ERROR(
+      document("<time/>", "<adf/>", R"(<lrf orientation="1" range="-1" threshold="3"/>)"), 3,
+      "range=\"-1\" is not an allele");
+  EXPECT_READ_ERROR(
+      document("<time/>", "<adf/>", R"(<lrf orientation="1" range="2" threshold="3.0"/>)"), 3,
+      "threshold=\"3.0\" is not an allele");
+  EXPECT_READ_ERROR(
+      document("<time/>", "<adf/>", R"(<lrf orientation="1" range=" 2" threshold="3"/>)"), 3,
+      "range=\" 2\" is not an allele");
+  EXPECT_READ_ERROR(
+      document("<time/>", "<adf/>", R"(<lrf orientation="1" range="2" threshold="3" gain="4"/>)"),
+      3, "<lrf> has an unexpected attribute gain");
+  EXPECT_READ_ERROR(
+      document("<time/>", "<adf/>", R"(<lrf orientation="1" range="2" threshold="3"><pi/></lrf>)"),
+      3, "<lrf> (the LRF chromosome) takes no elements");
+  EXPECT_EQ(read_error(document("<time/>", "<adf/>",
+                                R"(<lrf orientation="0" range="255" threshold="007"/>)")),
+            "");
+}
+
+TEST(GenomeXmlRules, ExactlyOneLrfHorizontalVerticalInOrder) {
+  const std::string lrf = R"(<lrf orientation="1" range="2" threshold="3"/>)";
+  EXPECT_READ_ERROR(
+      "<genome version=\"1\">\n" + lrf + "\n<horizontal><pi/></horizontal>\n</genome>", 1,
+      "<genome> misses <vertical>");
+  EXPECT_READ_ERROR("<genome version=\"1\">\n" + lrf + "\n" + lrf +
+                        "\n<horizontal><pi/></horizontal><vertical><pi/></vertical></genome>",
+                    3, "expected <horizontal> as element 2 of <genome>, found <lrf>");
+  EXPECT_READ_ERROR("<genome version=\"1\">\n<horizontal><pi/></horizontal>\n" + lrf +
+                        "<vertical><pi/></vertical></genome>",
+                    2, "expected <lrf> as element 1 of <genome>, found <horizontal>");
+  EXPECT_READ_ERROR("<genome version=\"1\">\n" + lrf +
+                        "<horizontal><pi/></horizontal><vertical><pi/></vertical>\n"
+                        "<vertical><pi/></vertical></genome>",
+                    3, "unexpected element <vertical> after <vertical> in <genome>");
+  EXPECT_READ_ERROR("<genome version=\"1\"/>", 1, "<genome> misses <lrf>");
+}
+
+TEST(GenomeXmlRules, TreeHolderHoldsExactlyOneExpression) {
+  EXPECT_READ_ERROR(document("<time/><pi/>"), 4,
+                    "<horizontal> must hold exactly one expression, it holds 2");
+  EXPECT_READ_ERROR(document(""), 4, "<horizontal> must hold exactly one expression, it holds 0");
+  EXPECT_READ_ERROR(document("<time/>", "42"), 8, "unexpected text \"42\" inside <vertical>");
+}
+
+TEST(GenomeXmlRules, RootElement) {
+  EXPECT_READ_ERROR("<?xml version=\"1.0\"?>\n<genotype version=\"1\"/>", 2,
+                    "the root element is <genotype>, expected <genome>");
+  EXPECT_READ_ERROR(document() + "<genome version=\"1\"/>\n", 11, "a second root element <genome>");
+  EXPECT_THAT(read_error(""), StartsWith("g.xml:1: malformed XML: No document element found"));
+}
+
+TEST(GenomeXmlRules, MalformedXmlNamesTheLine) {
+  EXPECT_READ_ERROR(document("<add><time/><pi/></mul>"), 5,
+                    "malformed XML: Start-end tags mismatch");
+  EXPECT_READ_ERROR(document("<const value=0.5/>"), 5, "malformed XML");
+  EXPECT_READ_ERROR(std::string("<genome version=\"1\">\n\n<lrf orientation=\"1\"\0", 44), 3,
+                    "contains a NUL byte");
+  // Windows line ends count as one line each.
+  std::string crlf = document("<add><time/></add>");
+  for (std::size_t p = crlf.find('\n'); p != std::string::npos; p = crlf.find('\n', p + 2))
+    crlf.replace(p, 1, "\r\n");
+  EXPECT_READ_ERROR(crlf, 5, "<add> takes 2 operands");
+}
+
+TEST(GenomeXmlRules, EveryTruncationOfAValidDocumentIsRejected) {
+  const std::string xml = genome_to_xml(genome_from_xml(kExample, "example"));
+  const std::size_t complete = xml.rfind("</genome>") + std::string("</genome>").size();
+  for (std::size_t n = 0; n < complete; ++n) {
+    const std::string message = read_error(xml.substr(0, n));
+    EXPECT_THAT(message, StartsWith("g.xml")) << "prefix of " << n << " bytes was accepted";
+  }
+  EXPECT_EQ(read_error(xml.substr(0, complete)), "");
+}
+
+TEST(GenomeXmlRules, PoolDocuments) {
+  const std::string genome =
+      R"(<genome><lrf orientation="1" range="2" threshold="3"/>)"
+      R"(<horizontal><pi/></horizontal><vertical><adf/></vertical></genome>)";
+  const auto pool_error = [](const std::string& xml) {
+    try {
+      genomes_from_xml(xml, "p.xml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(pool_error("<genomes version=\"1\">\n" + genome + "\n" + genome + "</genomes>"), "");
+  EXPECT_EQ(
+      genomes_from_xml("<genomes version=\"1\">" + genome + genome + "</genomes>", "p").size(), 2u);
+  EXPECT_THAT(pool_error("<genomes>" + genome + "</genomes>"),
+              StartsWith("p.xml:1: <genomes> misses the attribute version"));
+  EXPECT_THAT(pool_error("<genomes version=\"1\">\n<population/></genomes>"),
+              StartsWith("p.xml:2: expected <genome>, found <population>"));
+  EXPECT_THAT(pool_error(kExample),
+              StartsWith("p.xml:2: the root element is <genome>, expected <genomes>"));
+  std::string wrong_inner = "<genomes version=\"1\">\n" + genome + "\n" + genome + "</genomes>";
+  wrong_inner.replace(wrong_inner.rfind("<genome>"), 8, "<genome version=\"3\">");
+  EXPECT_THAT(pool_error(wrong_inner), StartsWith("p.xml:3: unsupported genome format version 3"));
+  // A standalone genome must carry its version; in a pool it inherits it.
+  EXPECT_THAT(read_error(genome), StartsWith("g.xml:1: <genome> misses the attribute version"));
+}
+
+}  // namespace
+}  // namespace snakebot
