@@ -13,5 +13,8 @@ using CommandRun = std::function<int()>;
 void add_version_command(CLI::App& app, CommandRun& run);
 // `snakebot show GENOME.xml [--raw]`: a genome's trees as infix and its decoded LRF parameters.
 void add_show_command(CLI::App& app, CommandRun& run);
+// `snakebot eval GENOME.xml [--scene plain|corridor] [--rough] [--map-seed N] [--trial-seed N]
+// [--trials N] [--trajectory FILE.csv] [--json] [--config FILE]`: trials of one genome.
+void add_eval_command(CLI::App& app, CommandRun& run);
 
 }  // namespace snakebot::app

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   snakebot::app::CommandRun run;
   snakebot::app::add_version_command(app, run);
   snakebot::app::add_show_command(app, run);
+  snakebot::app::add_eval_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

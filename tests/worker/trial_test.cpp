@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "common/config_reader.hpp"
+#include "common/genome_xml.hpp"
 #include "ode_fixture.hpp"
 #include "test_genomes.hpp"
 
@@ -29,11 +30,23 @@ TEST_F(TrialTest, AMotionlessGenomeScoresAboutZero) {
   EXPECT_EQ(r.sensor_activations, 0);
 }
 
-// The shipped gait: fitness >= 100 on the plain for each of five trial seeds (full 16 s trials).
+const std::string kSidewinderPath = SNAKEBOT_SOURCE_DIR "/configs/genomes/sidewinder.xml";
+
+TEST_F(TrialTest, TheShippedSidewinderIsTheTestsSidewinder) {
+  const Genome g = read_genome_file(kSidewinderPath, GenomeRules{Sensing::Off, TreeLimits{}});
+  EXPECT_EQ(g.horizontal, testing::sidewinder().horizontal);
+  EXPECT_EQ(g.vertical, testing::sidewinder().vertical);
+  EXPECT_FALSE(g.horizontal.contains(Symbol::Lrf) || g.vertical.contains(Symbol::Lrf));
+  EXPECT_TRUE(g.vertical.contains(Symbol::Adf));
+}
+
+// The shipped gait, read from configs/genomes/sidewinder.xml: fitness >= 100 on the plain for
+// each of five trial seeds (full 16 s trials).
 TEST_F(TrialTest, TheSidewinderScoresAtLeast100OnThePlainForFiveSeeds) {
+  const Genome sidewinder = read_genome_file(kSidewinderPath);
   TrialRunner runner(SimDef{});
   for (std::uint64_t seed = 0; seed < 5; ++seed) {
-    const TrialResult r = runner.run(testing::sidewinder(), TrialSpec{SceneSpec{}, seed});
+    const TrialResult r = runner.run(sidewinder, TrialSpec{SceneSpec{}, seed});
     EXPECT_EQ(r.status, TrialStatus::Ok) << r.message;
     EXPECT_EQ(r.control_steps, 400);
     EXPECT_GE(r.fitness, 100.0) << "trial seed " << seed;
