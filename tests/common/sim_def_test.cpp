@@ -1,0 +1,84 @@
+#include "common/sim_def.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <functional>
+
+#include "common/errors.hpp"
+
+namespace snakebot {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+SimDef read_text(const std::string& text) {
+  const toml::table t = parse_toml_text(text, "sim.toml");
+  TableReader root(t, "sim.toml");
+  return read_sim_def(root);
+}
+
+TEST(SimDef, DefaultsAreThoseOfTheMeasuredModel) {
+  const SimDef d = default_sim_def();
+  EXPECT_DOUBLE_EQ(d.physics.snake_length_m(), 1.04);
+  EXPECT_EQ(d.physics.control_steps(), 400);
+  EXPECT_NEAR(d.physics.substep_s(), 0.04 / 6, 1e-15);
+  EXPECT_EQ(d.physics.motor_fudge_factor, 0.0);
+  EXPECT_NEAR(d.units.time_rad_per_s, 3.5 * 3.141592653589793, 1e-12);
+}
+
+// The shipped example config lists every key, each with its default value.
+TEST(SimDef, ExampleConfigListsEveryKeyWithItsDefault) {
+  const std::string path = SNAKEBOT_SOURCE_DIR "/configs/sim.toml";
+  const toml::table file = parse_toml_file(path);
+  TableReader from_file(file, path);
+  read_sim_def(from_file);
+  from_file.finish();
+  const toml::table none;
+  TableReader from_defaults(none, "defaults");
+  read_sim_def(from_defaults);
+  EXPECT_EQ(from_file.effective(), from_defaults.effective());
+  for (const char* table : {"physics", "scene", "controller"}) {
+    ASSERT_NE(file.get_as<toml::table>(table), nullptr) << table;
+    EXPECT_EQ(file.get_as<toml::table>(table)->size(),
+              from_defaults.effective().get_as<toml::table>(table)->size())
+        << "keys missing from [" << table << "]";
+  }
+}
+
+TEST(SimDef, ReadsOverridesAndLeavesOtherTablesAlone) {
+  const SimDef s = read_text(
+      "[physics]\nsubsteps_per_control = 8\n[scene]\nlid = \"open\"\n[controller]\n"
+      "segment_id_rad = 0.6\n[gp]\nanything = 1\n");
+  EXPECT_EQ(s.physics.substeps_per_control, 8);
+  EXPECT_EQ(s.scene.lid, CorridorLid::Open);
+  EXPECT_DOUBLE_EQ(s.units.segment_id_rad, 0.6);
+  EXPECT_DOUBLE_EQ(s.physics.segment_radius_m, 0.03);
+}
+
+TEST(SimDef, BadValuesNameFileLineAndKey) {
+  std::string e = error_of([] { read_text("[physics]\n\nservo_gain_per_s = -1\n"); });
+  EXPECT_THAT(e, HasSubstr("sim.toml:3"));
+  EXPECT_THAT(e, HasSubstr("physics.servo_gain_per_s"));
+  e = error_of([] { read_text("[scene]\nwal_height_m = 1\n"); });
+  EXPECT_THAT(e, HasSubstr("sim.toml:2"));
+  EXPECT_THAT(e, HasSubstr("unknown key \"scene.wal_height_m\""));
+  e = error_of([] { read_text("[scene]\nlid = \"ajar\"\n"); });
+  EXPECT_THAT(e, HasSubstr("scene.lid"));
+  e = error_of([] { read_text("[scene]\ngroup1_start_way = 0.6\ngroup1_end_way = 0.5\n"); });
+  EXPECT_THAT(e, HasSubstr("group1_end_way"));
+  e = error_of([] { read_text("[controller]\ntime_rad_per_s = \"fast\"\n"); });
+  EXPECT_THAT(e, HasSubstr("controller.time_rad_per_s"));
+}
+
+}  // namespace
+}  // namespace snakebot
