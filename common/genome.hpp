@@ -110,8 +110,8 @@ enum class Sensing : std::uint8_t { Off, On };
 
 // Structural limits every genome respects (checked on reading and on every operator's output).
 struct TreeLimits {
-  int max_depth = 17;          // levels, root = 1; leaves room for GT's C(A, B)
-  std::size_t max_size = 400;  // nodes per tree
+  int max_depth = 24;          // levels, root = 1; the stage-2 limit of GpDef (room for C(A, B))
+  std::size_t max_size = 600;  // nodes per tree; the stage-2 limit of GpDef
 };
 
 }  // namespace snakebot

@@ -1,5 +1,7 @@
 #include "master/primitives.hpp"
 
+#include "common/genome_rules.hpp"
+
 #include <array>
 #include <cmath>
 
@@ -38,34 +40,12 @@ std::span<const Symbol> terminal_set(TreeRole role, Sensing sensing) {
 }
 
 bool allowed(Symbol s, TreeRole role, Sensing sensing) {
-  if (s == Symbol::Adf) return role == TreeRole::Vertical;
-  if (s == Symbol::Lrf) return sensing == Sensing::On;
-  return static_cast<std::size_t>(s) < kSymbolCount;
-}
-
-std::string_view role_name(TreeRole role) {
-  return role == TreeRole::Horizontal ? "horizontal" : "vertical";
+  return symbol_allowed(s, role, sensing);
 }
 
 std::string violation(const Genome& g, Sensing sensing, const TreeLimits& limits) {
-  for (const TreeRole role : {TreeRole::Horizontal, TreeRole::Vertical}) {
-    const Tree& t = g.tree(role);
-    const std::string where = std::string(role_name(role)) + " tree: ";
-    if (!t.well_formed()) return where + "not one complete prefix tree";
-    for (const Node& n : t.nodes) {
-      if (!allowed(n.symbol, role, sensing))
-        return where + std::string(symbol_name(n.symbol)) + " is not allowed here";
-      if (n.symbol == Symbol::Constant && !std::isfinite(n.value))
-        return where + "non-finite constant";
-    }
-    if (t.size() > limits.max_size)
-      return where + std::to_string(t.size()) + " nodes exceed the limit of " +
-             std::to_string(limits.max_size);
-    if (t.depth() > limits.max_depth)
-      return where + "depth " + std::to_string(t.depth()) + " exceeds the limit of " +
-             std::to_string(limits.max_depth);
-  }
-  return "";
+  // One grammar for the whole project: the reader's (common/genome_rules.hpp).
+  return check_genome(g, GenomeRules{sensing, limits}).value_or("");
 }
 
 }  // namespace snakebot

@@ -21,8 +21,7 @@ bool allowed(Symbol s, TreeRole role, Sensing sensing);
 
 // Why the genome breaks the typing rules or the limits ("" if it respects them): a malformed
 // tree, a symbol not allowed in its tree, a non-finite constant, a tree too deep or too large.
+// The same check as the XML reader's, check_genome() in common/genome_rules.hpp.
 std::string violation(const Genome& g, Sensing sensing, const TreeLimits& limits);
-
-std::string_view role_name(TreeRole role);
 
 }  // namespace snakebot

@@ -1,5 +1,7 @@
 #include "master/seeding.hpp"
 
+#include "common/genome_rules.hpp"
+
 #include <algorithm>
 #include <string>
 

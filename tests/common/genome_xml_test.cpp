@@ -300,18 +300,21 @@ TEST(GenomeXmlRules, TextInsideElements) {
 }
 
 TEST(GenomeXmlRules, DepthLimit) {
-  // 17 nested levels are allowed, 18 are not; the error names the line of the 18th level.
+  // The default limit's levels are allowed, one more is not; the error names the line of the
+  // level past the limit.
+  const int limit = TreeLimits{}.max_depth;
   std::string deep;
-  for (int i = 0; i < 16; ++i)
+  for (int i = 0; i < limit - 1; ++i)
     deep += "<sin>";
   std::string ok_closed = deep + "<time/>";
-  for (int i = 0; i < 16; ++i)
+  for (int i = 0; i < limit - 1; ++i)
     ok_closed += "</sin>";
   EXPECT_EQ(read_error(document(ok_closed)), "");
   std::string too_deep = deep + "<sin>\n<time/></sin>";
-  for (int i = 0; i < 16; ++i)
+  for (int i = 0; i < limit - 1; ++i)
     too_deep += "</sin>";
-  EXPECT_READ_ERROR(document(too_deep), 6, "the horizontal tree is deeper than the limit of 17");
+  EXPECT_READ_ERROR(document(too_deep), 6,
+                    "the horizontal tree is deeper than the limit of " + std::to_string(limit));
   GenomeRules shallow;
   shallow.limits.max_depth = 3;
   EXPECT_THAT(read_error(document("<time/>", "<sin><cos><sin><adf/></sin></cos></sin>"), shallow),
@@ -333,7 +336,8 @@ TEST(GenomeXmlRules, HostileNestingIsRejectedWithoutExhaustingTheStack) {
   deep += "<time/>";
   for (int i = 0; i < 200000; ++i)
     deep += "</sin>";
-  EXPECT_READ_ERROR(document(deep), 5, "deeper than the limit of 17");
+  EXPECT_READ_ERROR(document(deep), 5,
+                    "deeper than the limit of " + std::to_string(TreeLimits{}.max_depth));
   GenomeRules unlimited;
   unlimited.limits = TreeLimits{1 << 30, std::size_t{1} << 30};
   EXPECT_EQ(read_error(document(deep), unlimited), "");

@@ -51,14 +51,14 @@ TEST(Primitives, ViolationNamesTheProblem) {
   g.vertical = Tree{{{Symbol::Mul}, {Symbol::Adf}, {Symbol::Lrf}}};
   const TreeLimits limits{};
   EXPECT_EQ(violation(g, Sensing::On, limits), "");
-  EXPECT_THAT(violation(g, Sensing::Off, limits), HasSubstr("vertical tree: lrf is not allowed"));
+  EXPECT_THAT(violation(g, Sensing::Off, limits), HasSubstr("<lrf> terminal is not allowed"));
   Genome h = g;
   h.horizontal.nodes[1].symbol = Symbol::Adf;
-  EXPECT_THAT(violation(h, Sensing::On, limits), HasSubstr("horizontal tree: adf"));
+  EXPECT_THAT(violation(h, Sensing::On, limits), HasSubstr("<adf> is allowed only in the vertical tree"));
   EXPECT_THAT(violation(g, Sensing::On, TreeLimits{.max_depth = 1, .max_size = 10}),
-              HasSubstr("depth 2 exceeds"));
+              HasSubstr("2 levels deep, more than the limit of 1"));
   EXPECT_THAT(violation(g, Sensing::On, TreeLimits{.max_depth = 5, .max_size = 2}),
-              HasSubstr("3 nodes exceed"));
+              HasSubstr("has 3 nodes, more than the limit of 2"));
   h = g;
   h.horizontal.nodes.pop_back();
   EXPECT_THAT(violation(h, Sensing::On, limits), HasSubstr("not one complete"));
