@@ -1,0 +1,232 @@
+#include "common/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <pugixml.hpp>
+#include <sstream>
+
+#include "common/errors.hpp"
+#include "common/genome_xml.hpp"
+
+namespace snakebot {
+
+namespace {
+
+constexpr std::string_view kDigestMark = "<!-- snakebot-checkpoint-digest ";
+// Genomes in a checkpoint were checked when they were made; reading them back only needs the
+// grammar, not the run's limits (which the checkpoint's own config holds).
+const GenomeRules kCheckpointRules{Sensing::On, TreeLimits{1 << 20, std::size_t{1} << 30}};
+
+std::string real_text(double v) {
+  char buf[64];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+template <class T>
+T parse_number(std::string_view text, const std::string& what, const std::string& source) {
+  T v{};
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (ec != std::errc() || end != text.data() + text.size() || text.empty())
+    throw InputError(source + ": " + what + " = \"" + std::string(text.substr(0, 40)) +
+                     "\" is not a valid number");
+  return v;
+}
+
+void append_genomes(pugi::xml_node parent, const std::vector<Genome>& genomes,
+                    const std::vector<double>& fitness) {
+  for (std::size_t i = 0; i < genomes.size(); ++i) {
+    append_genome(parent, genomes[i]);
+    parent.last_child().append_attribute("fitness").set_value(real_text(fitness[i]).c_str());
+  }
+}
+
+void read_genomes(const pugi::xml_node& parent, const std::string& text, const std::string& source,
+                  std::vector<Genome>& genomes, std::vector<double>& fitness) {
+  for (pugi::xml_node g : parent.children("genome")) {
+    genomes.push_back(genome_from_node(g, source, text, kCheckpointRules));
+    fitness.push_back(
+        parse_number<double>(g.attribute("fitness").value(), "genome fitness", source));
+  }
+}
+
+pugi::xml_node required(const pugi::xml_node& parent, const char* name, const std::string& source) {
+  pugi::xml_node n = parent.child(name);
+  if (!n) throw InputError(source + ": element <" + std::string(name) + "> is missing");
+  return n;
+}
+
+std::string_view run_status_name(RunStatus s) {
+  return s == RunStatus::Finished ? "finished" : "running";
+}
+
+}  // namespace
+
+std::string checkpoint_to_text(const CheckpointState& s) {
+  pugi::xml_document doc;
+  pugi::xml_node root = doc.append_child("checkpoint");
+  root.append_attribute("version") = 1;
+  pugi::xml_node state = root.append_child("state");
+  state.append_attribute("stage") = s.stage;
+  state.append_attribute("generation") = s.generation;
+  state.append_attribute("terrain") = std::string(name(s.terrain)).c_str();
+  state.append_attribute("status") = std::string(run_status_name(s.status)).c_str();
+  state.append_attribute("evaluations") = std::to_string(s.evaluations).c_str();
+  state.append_attribute("simulations") = std::to_string(s.simulations).c_str();
+  state.append_attribute("operator_give_ups") = std::to_string(s.operator_give_ups).c_str();
+  state.append_attribute("wall_seconds") = real_text(s.wall_seconds).c_str();
+  state.append_attribute("best_fitness") = real_text(s.best_fitness).c_str();
+  root.append_child("config").append_child(pugi::node_cdata).set_value(s.config_text.c_str());
+  append_genomes(root.append_child("population"), s.population, s.fitness);
+  append_genomes(root.append_child("pool"), s.pool, s.pool_fitness);
+  pugi::xml_node best = root.append_child("best");
+  if (s.best) append_genome(best, *s.best);
+  root.append_child("stats").append_child(pugi::node_cdata).set_value(s.stats_rows.c_str());
+  std::string cache;
+  for (const CacheEntry& e : s.cache) {
+    cache += to_hex(e.genome) + ' ' + std::string(name(e.scene.kind)) + ' ' +
+             std::string(name(e.scene.terrain)) + ' ' + std::to_string(e.scene.map_seed) + ' ' +
+             std::to_string(e.trial_seed) + ' ' + std::string(name(e.status)) + ' ' +
+             real_text(e.fitness) + '\n';
+  }
+  root.append_child("cache").append_child(pugi::node_cdata).set_value(cache.c_str());
+  std::ostringstream os;
+  doc.save(os, "  ", pugi::format_default, pugi::encoding_utf8);
+  std::string body = os.str();
+  char digest[96];
+  std::snprintf(digest, sizeof digest, "bytes=%zu fnv1a64=%016llx -->\n", body.size(),
+                static_cast<unsigned long long>(fnv1a64(body)));
+  return body + std::string(kDigestMark) + digest;
+}
+
+CheckpointState checkpoint_from_text(const std::string& text, const std::string& source) {
+  // The digest comment comes last: without it the file was cut short.
+  const auto mark = text.rfind(kDigestMark);
+  if (mark == std::string::npos)
+    throw InputError(source +
+                     ": checkpoint is truncated or not a snakebot checkpoint (no digest line)");
+  const std::string_view tail = std::string_view(text).substr(mark + kDigestMark.size());
+  unsigned long long bytes = 0;
+  unsigned long long hash = 0;
+  if (std::sscanf(std::string(tail).c_str(), "bytes=%llu fnv1a64=%llx -->", &bytes, &hash) != 2)
+    throw InputError(source + ": checkpoint digest line is malformed");
+  if (bytes != mark)
+    throw InputError(source + ": checkpoint is truncated or altered (" + std::to_string(mark) +
+                     " bytes before the digest, " + std::to_string(bytes) + " expected)");
+  const std::string body = text.substr(0, mark);
+  if (fnv1a64(body) != hash)
+    throw InputError(source + ": checkpoint is corrupt (its digest does not match its content)");
+
+  pugi::xml_document doc;
+  const pugi::xml_parse_result parsed = doc.load_buffer(body.data(), body.size());
+  if (!parsed) throw InputError(source + ": malformed checkpoint XML: " + parsed.description());
+  const pugi::xml_node root = doc.child("checkpoint");
+  if (!root || root.attribute("version").as_int() != 1)
+    throw InputError(source + ": not a version-1 snakebot checkpoint");
+  CheckpointState s;
+  const pugi::xml_node state = required(root, "state", source);
+  s.stage = parse_number<std::uint32_t>(state.attribute("stage").value(), "stage", source);
+  if (s.stage != 1 && s.stage != 2) throw InputError(source + ": stage must be 1 or 2");
+  s.generation =
+      parse_number<std::uint32_t>(state.attribute("generation").value(), "generation", source);
+  const auto terrain = terrain_from_name(state.attribute("terrain").value());
+  if (!terrain) throw InputError(source + ": unknown terrain in <state>");
+  s.terrain = *terrain;
+  const std::string status = state.attribute("status").value();
+  if (status != "running" && status != "finished")
+    throw InputError(source + ": unknown run status");
+  s.status = status == "finished" ? RunStatus::Finished : RunStatus::Running;
+  s.evaluations =
+      parse_number<std::uint64_t>(state.attribute("evaluations").value(), "evaluations", source);
+  s.simulations =
+      parse_number<std::uint64_t>(state.attribute("simulations").value(), "simulations", source);
+  s.operator_give_ups = parse_number<std::uint64_t>(state.attribute("operator_give_ups").value(),
+                                                    "operator_give_ups", source);
+  s.wall_seconds =
+      parse_number<double>(state.attribute("wall_seconds").value(), "wall_seconds", source);
+  s.best_fitness =
+      parse_number<double>(state.attribute("best_fitness").value(), "best_fitness", source);
+  s.config_text = required(root, "config", source).text().get();
+  read_genomes(required(root, "population", source), body, source, s.population, s.fitness);
+  read_genomes(required(root, "pool", source), body, source, s.pool, s.pool_fitness);
+  if (pugi::xml_node g = required(root, "best", source).child("genome"))
+    s.best = genome_from_node(g, source, body, kCheckpointRules);
+  s.stats_rows = required(root, "stats", source).text().get();
+  std::istringstream cache(required(root, "cache", source).text().get());
+  std::string line;
+  while (std::getline(cache, line)) {
+    if (line.empty()) continue;
+    std::istringstream f(line);
+    std::string key, kind, terr, map, seed, st, fit;
+    f >> key >> kind >> terr >> map >> seed >> st >> fit;
+    CacheEntry e;
+    const auto k = scene_kind_from_name(kind);
+    const auto t = terrain_from_name(terr);
+    const auto ts = trial_status_from_name(st);
+    if (!key_from_hex(key, e.genome) || !k || !t || !ts)
+      throw InputError(source + ": malformed cache entry \"" + line.substr(0, 80) + "\"");
+    e.scene = SceneSpec{*k, *t, parse_number<std::uint64_t>(map, "cache map seed", source)};
+    e.trial_seed = parse_number<std::uint64_t>(seed, "cache trial seed", source);
+    e.status = *ts;
+    e.fitness = parse_number<double>(fit, "cache fitness", source);
+    s.cache.push_back(e);
+  }
+  return s;
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (fd < 0) throw RuntimeFailure("cannot write " + tmp + ": " + std::strerror(errno));
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      const std::string err = std::strerror(errno);
+      ::close(fd);
+      throw RuntimeFailure("cannot write " + tmp + ": " + err);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  // fsync before rename: after a crash the new name never points at unwritten data.
+  if (::fsync(fd) != 0 || ::close(fd) != 0)
+    throw RuntimeFailure("cannot flush " + tmp + ": " + std::strerror(errno));
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw RuntimeFailure("cannot rename " + tmp + " to " + path + ": " + std::strerror(errno));
+}
+
+void write_checkpoint(const std::string& dir, const CheckpointState& s) {
+  namespace fs = std::filesystem;
+  const fs::path current = fs::path(dir) / kCheckpointFile;
+  const fs::path previous = fs::path(dir) / kPreviousCheckpointFile;
+  const std::string text = checkpoint_to_text(s);
+  // Keep the current checkpoint as the previous one: a hard link renamed over the old previous,
+  // so checkpoint.xml itself never disappears.
+  if (fs::exists(current)) {
+    const fs::path link = fs::path(dir) / "checkpoint.prev.xml.tmp";
+    std::error_code ec;
+    fs::remove(link, ec);
+    fs::create_hard_link(current, link, ec);
+    if (ec) fs::copy_file(current, link, fs::copy_options::overwrite_existing);
+    fs::rename(link, previous);
+  }
+  write_file_atomically(current.string(), text);
+}
+
+CheckpointState read_checkpoint(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot open checkpoint");
+  std::ostringstream os;
+  os << in.rdbuf();
+  return checkpoint_from_text(os.str(), path);
+}
+
+}  // namespace snakebot

@@ -1,0 +1,68 @@
+// The checkpoint of a run: everything needed to continue it bit-identically. An XML document
+// (genomes in their XML form) ending with a digest comment that gives its length and FNV-1a
+// hash, so a truncated or corrupt file is detected and named. Written atomically; the previous
+// checkpoint is kept beside it.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/genome.hpp"
+#include "common/genome_key.hpp"
+#include "common/trial_types.hpp"
+
+namespace snakebot {
+
+// One reusable trial result: a genome (by key) simulated on a scene with a trial seed.
+struct CacheEntry {
+  GenomeKey genome;
+  SceneSpec scene;
+  std::uint64_t trial_seed = 0;
+  TrialStatus status = TrialStatus::Ok;
+  double fitness = 0;
+  bool operator==(const CacheEntry&) const = default;
+};
+
+enum class RunStatus : std::uint8_t { Running, Finished };
+
+struct CheckpointState {
+  std::string config_text;            // the effective config (TOML)
+  std::uint32_t stage = 1;            // 1: sensorless plain stage; 2: corridor stage (canonical: 2)
+  std::uint32_t generation = 0;       // generation of `population`, already evaluated
+  Terrain terrain = Terrain::Smooth;  // curriculum state: rough terrain on once reached
+  RunStatus status = RunStatus::Running;
+  std::uint64_t evaluations = 0;        // (genome, trial) fitness values used
+  std::uint64_t simulations = 0;        // trials actually simulated (cache misses)
+  std::uint64_t operator_give_ups = 0;  // offspring replaced by a parent copy (limits)
+  double wall_seconds = 0;              // wall time of all sessions so far, s
+  std::vector<Genome> population;
+  std::vector<double> fitness;
+  std::vector<Genome> pool;  // the stage-1 pool (empty before stage 2)
+  std::vector<double> pool_fitness;
+  std::optional<Genome> best;  // best genome of the current stage so far
+  double best_fitness = 0;
+  std::string stats_rows;  // stats.csv rows written so far (without header)
+  std::vector<CacheEntry> cache;
+};
+
+inline constexpr const char* kCheckpointFile = "checkpoint.xml";
+inline constexpr const char* kPreviousCheckpointFile = "checkpoint.prev.xml";
+
+// The checkpoint as text.
+std::string checkpoint_to_text(const CheckpointState& s);
+// Parses checkpoint text; `source` names the file. Truncation, a wrong digest, malformed XML or
+// values are InputErrors naming the file (and line where there is one).
+CheckpointState checkpoint_from_text(const std::string& text, const std::string& source);
+
+// Writes DIR/checkpoint.xml atomically (temporary file, flush, fsync, rename), first making the
+// current one DIR/checkpoint.prev.xml. At every moment checkpoint.xml is complete.
+void write_checkpoint(const std::string& dir, const CheckpointState& s);
+// Reads a checkpoint file.
+CheckpointState read_checkpoint(const std::string& path);
+
+// Writes `text` to `path` atomically (temporary file, fsync, rename). RuntimeFailure on error.
+void write_file_atomically(const std::string& path, const std::string& text);
+
+}  // namespace snakebot

@@ -1,0 +1,122 @@
+#include "common/checkpoint.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "common/errors.hpp"
+
+namespace snakebot {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+Genome small_genome(double c) {
+  Genome g;
+  g.lrf.alleles = {1, 2, 3};
+  g.horizontal = Tree{{{Symbol::Mul}, {Symbol::Constant, c}, {Symbol::Sin}, {Symbol::Time}}};
+  g.vertical = Tree{{{Symbol::Add}, {Symbol::Adf}, {Symbol::Lrf}}};
+  return g;
+}
+
+CheckpointState sample() {
+  CheckpointState s;
+  s.config_text = "[run]\napproach = \"gt\"\n";
+  s.stage = 2;
+  s.generation = 7;
+  s.terrain = Terrain::Rough;
+  s.evaluations = 1600;
+  s.simulations = 1234;
+  s.operator_give_ups = 5;
+  s.wall_seconds = 12.5;
+  s.population = {small_genome(0.1), small_genome(1.0 / 3.0)};
+  s.fitness = {61.25, 0.1 + 0.2};
+  s.pool = {small_genome(0.45)};
+  s.pool_fitness = {130.0};
+  s.best = small_genome(0.1);
+  s.best_fitness = 61.25;
+  s.stats_rows = "2,0,10,10,1,0.5,0.5,0.1,12,0,0.100\n";
+  s.cache = {CacheEntry{GenomeKey{1, 2}, SceneSpec{SceneKind::Plain, Terrain::Smooth, 9}, 77,
+                        TrialStatus::Unstable, 0.0},
+             CacheEntry{GenomeKey{~0ULL, 3}, SceneSpec{SceneKind::Corridor, Terrain::Rough, 1}, 5,
+                        TrialStatus::Ok, 99.125}};
+  return s;
+}
+
+void expect_equal(const CheckpointState& a, const CheckpointState& b) {
+  EXPECT_EQ(a.config_text, b.config_text);
+  EXPECT_EQ(a.stage, b.stage);
+  EXPECT_EQ(a.generation, b.generation);
+  EXPECT_EQ(a.terrain, b.terrain);
+  EXPECT_EQ(a.status, b.status);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  EXPECT_EQ(a.simulations, b.simulations);
+  EXPECT_EQ(a.operator_give_ups, b.operator_give_ups);
+  EXPECT_EQ(a.wall_seconds, b.wall_seconds);
+  EXPECT_EQ(a.population, b.population);
+  EXPECT_EQ(a.fitness, b.fitness);
+  EXPECT_EQ(a.pool, b.pool);
+  EXPECT_EQ(a.pool_fitness, b.pool_fitness);
+  EXPECT_EQ(a.best, b.best);
+  EXPECT_EQ(a.best_fitness, b.best_fitness);
+  EXPECT_EQ(a.stats_rows, b.stats_rows);
+  EXPECT_EQ(a.cache, b.cache);
+}
+
+TEST(Checkpoint, TextRoundTripIsExact) {
+  const CheckpointState s = sample();
+  expect_equal(checkpoint_from_text(checkpoint_to_text(s), "cp"), s);
+}
+
+TEST(Checkpoint, TruncationAtAnyPointIsDetected) {
+  const std::string text = checkpoint_to_text(sample());
+  // Cuts in the body, just before the digest line and inside its numbers.
+  const std::size_t mark = text.rfind("<!-- snakebot-checkpoint-digest");
+  for (std::size_t cut :
+       {std::size_t{0}, std::size_t{10}, text.size() / 2, mark - 1, mark, mark + 40}) {
+    try {
+      checkpoint_from_text(text.substr(0, cut), "run/checkpoint.xml");
+      ADD_FAILURE() << "cut at " << cut << " was accepted";
+    } catch (const InputError& e) {
+      EXPECT_THAT(e.what(), HasSubstr("run/checkpoint.xml"));
+    }
+  }
+}
+
+TEST(Checkpoint, AlteredContentIsCorrupt) {
+  std::string text = checkpoint_to_text(sample());
+  const auto pos = text.find("generation=\"7\"");
+  ASSERT_NE(pos, std::string::npos);
+  text[pos + 12] = '8';
+  try {
+    checkpoint_from_text(text, "cp.xml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("corrupt"));
+  }
+}
+
+TEST(Checkpoint, WriteKeepsThePreviousOne) {
+  const fs::path dir = fs::temp_directory_path() / "snakebot_checkpoint_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  CheckpointState s = sample();
+  write_checkpoint(dir.string(), s);
+  EXPECT_FALSE(fs::exists(dir / kPreviousCheckpointFile));
+  s.generation = 8;
+  write_checkpoint(dir.string(), s);
+  EXPECT_EQ(read_checkpoint((dir / kCheckpointFile).string()).generation, 8u);
+  EXPECT_EQ(read_checkpoint((dir / kPreviousCheckpointFile).string()).generation, 7u);
+  EXPECT_FALSE(fs::exists(dir / "checkpoint.xml.tmp"));
+  fs::remove_all(dir);
+}
+
+TEST(Checkpoint, MissingFileIsAnInputError) {
+  EXPECT_THROW(read_checkpoint("/nonexistent/checkpoint.xml"), InputError);
+}
+
+}  // namespace
+}  // namespace snakebot

@@ -1,0 +1,88 @@
+#include "common/protocol.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "common/envelope.hpp"
+#include "common/errors.hpp"
+
+namespace snakebot {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Protocol, RequestRoundTrip) {
+  TrialRequest r;
+  r.spec = TrialSpec{SceneSpec{SceneKind::Corridor, Terrain::Rough, 123456789012345ULL},
+                     18446744073709551615ULL};
+  r.genome_xml = "<genome version=\"1\">\n  <x/>\n</genome>\n";
+  const TrialRequest back = decode_request(encode_request(r), "test");
+  EXPECT_EQ(back.spec, r.spec);
+  EXPECT_EQ(back.genome_xml, r.genome_xml);
+}
+
+TEST(Protocol, ResultRoundTripIsBitExact) {
+  TrialResult r;
+  r.fitness = 0.1 + 0.2;
+  r.progress_m = -1e-300;
+  r.distance_m = 13.371234567890123;
+  r.peak_progress_m = std::nextafter(2.0, 3.0);
+  r.sensor_activations = 4321;
+  r.control_steps = 400;
+  r.simulated_s = 16.0;
+  r.status = TrialStatus::Unstable;
+  r.message = "joint 3 pulled apart\nsecond line";
+  r.pose_hash = 0xfedcba9876543210ULL;
+  EXPECT_EQ(decode_result(encode_result(r), "test"), r);
+}
+
+TEST(Protocol, MalformedMessagesNameTheProblem) {
+  EXPECT_THAT(error_of([] { decode_request("", "msg"); }), HasSubstr("empty trial message"));
+  EXPECT_THAT(error_of([] { decode_request("result status=ok\n", "msg"); }),
+              HasSubstr("expected a \"trial\" message"));
+  EXPECT_THAT(error_of([] {
+                decode_request("trial scene=moon terrain=smooth map_seed=1 trial_seed=2\n<g/>",
+                               "msg");
+              }),
+              HasSubstr("unknown scene \"moon\""));
+  EXPECT_THAT(
+      error_of([] { decode_request("trial scene=plain terrain=smooth map_seed=1\n<g/>", "m"); }),
+      HasSubstr("\"trial_seed\" is missing"));
+  EXPECT_THAT(error_of([] {
+                decode_request("trial scene=plain terrain=smooth map_seed=x1 trial_seed=2\n<g/>",
+                               "m");
+              }),
+              HasSubstr("not a number"));
+  EXPECT_THAT(error_of([] {
+                decode_request("trial scene=plain terrain=smooth map_seed=1 trial_seed=2\n", "m");
+              }),
+              HasSubstr("without a genome"));
+  EXPECT_THAT(error_of([] { decode_result("result status=ok fitness=1\n", "reply"); }),
+              HasSubstr("reply: field \"progress\" is missing"));
+}
+
+TEST(Envelope, RoundTripAndMalformed) {
+  const std::string s = seal(42, "payload\nwith lines");
+  const Envelope e = open(std::vector<char>(s.begin(), s.end()), "m");
+  EXPECT_EQ(e.id, 42u);
+  EXPECT_EQ(e.payload, "payload\nwith lines");
+  const std::string bad = "4x2\nbody";
+  EXPECT_THAT(error_of([&] { open(std::vector<char>(bad.begin(), bad.end()), "rank 3"); }),
+              HasSubstr("rank 3: malformed message: bad job id"));
+  EXPECT_THROW(open(std::vector<char>{}, "m"), InputError);
+}
+
+}  // namespace
+}  // namespace snakebot
