@@ -16,5 +16,6 @@ void add_show_command(CLI::App& app, CommandRun& run);
 // `snakebot eval GENOME.xml [--scene plain|corridor] [--rough] [--map-seed N] [--trial-seed N]
 // [--trials N] [--trajectory FILE.csv] [--json] [--config FILE]`: trials of one genome.
 void add_eval_command(CLI::App& app, CommandRun& run);
+void add_evolve_command(CLI::App& app, CommandRun& run);
 
 }  // namespace snakebot::app

@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <thread>
 
 namespace snakebot {
@@ -31,6 +32,11 @@ std::string MpiEnvironment::library_version() {
   std::string s(buf, static_cast<std::size_t>(len));
   const auto comma = s.find(',');
   return comma == std::string::npos ? s : s.substr(0, comma);
+}
+
+void abort_all_ranks(int code) {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::_Exit(code);
 }
 
 bool send_bytes(int dest, int tag, const std::string& bytes) {

@@ -28,6 +28,10 @@ class MpiEnvironment {
   bool owns_ = false;
 };
 
+// Ends every rank of the job at once (MPI_Abort) with `code`: for failures after which the
+// other ranks cannot be told to stop (a worker that died or hangs).
+[[noreturn]] void abort_all_ranks(int code);
+
 // A received message: who sent it, with which tag, and its bytes.
 struct Message {
   int source = -1;

@@ -26,6 +26,8 @@ class JobRunner {
   virtual BatchResult run(const std::vector<std::string>& requests) = 0;
   // How many jobs run at the same time.
   virtual int parallelism() const = 0;
+  // How many processes take part (the master included).
+  virtual int ranks() const = 0;
 };
 
 // The handler turns a request into its reply; it must not throw (it reports errors in the reply).
@@ -37,6 +39,7 @@ class InProcessRunner final : public JobRunner {
   explicit InProcessRunner(JobHandler handler) : handler_(std::move(handler)) {}
   BatchResult run(const std::vector<std::string>& requests) override;
   int parallelism() const override { return 1; }
+  int ranks() const override { return 1; }
 
  private:
   JobHandler handler_;
@@ -56,6 +59,7 @@ class MpiDispatcher final : public JobRunner {
   ~MpiDispatcher() override;
   BatchResult run(const std::vector<std::string>& requests) override;
   int parallelism() const override { return world_size_ - 1; }
+  int ranks() const override { return world_size_; }
   // Sends Stop to every worker; idempotent.
   void shutdown();
 

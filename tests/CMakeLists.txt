@@ -17,7 +17,7 @@ function(snakebot_add_unit_tests name dir)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(${name} snakebot)
   snakebot_target_options(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "${SNAKEBOT_MPI_ENV}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
 snakebot_add_unit_tests(common_tests common snakebot_common)
@@ -41,3 +41,6 @@ endfunction()
 
 snakebot_add_mpi_test(mpi_roundtrip_test mpi/roundtrip_test.cpp 2)
 snakebot_add_mpi_test(mpi_dispatch_test mpi/dispatch_test.cpp 2 4)
+
+# End-to-end tests of the snakebot executable (evolve, resume, signals, ranks).
+snakebot_add_unit_tests(app_tests app snakebot_master)

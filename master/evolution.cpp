@@ -1,0 +1,428 @@
+#include "master/evolution.hpp"
+
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "common/errors.hpp"
+#include "common/genome_key.hpp"
+#include "common/genome_xml.hpp"
+#include "common/protocol.hpp"
+#include "common/stop_signal.hpp"
+#include "master/breeding.hpp"
+#include "master/population.hpp"
+#include "master/run_folder.hpp"
+#include "master/seeding.hpp"
+#include "master/selection.hpp"
+
+namespace snakebot {
+
+namespace fs = std::filesystem;
+
+std::vector<std::uint64_t> trial_seeds(const RunConfig& config, std::uint32_t stage,
+                                       Terrain terrain) {
+  std::vector<std::uint64_t> seeds;
+  for (int k = 0; k < config.trials; ++k)
+    seeds.push_back(derive_seed(config.seed, stage, static_cast<std::uint32_t>(terrain),
+                                static_cast<std::uint64_t>(k), StreamPurpose::TrialSeeds));
+  return seeds;
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double cpu_seconds() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
+std::string real_text(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+std::string duration_text(double s) {
+  if (!std::isfinite(s) || s < 0) return "?";
+  char buf[32];
+  const long t = std::lround(s);
+  if (t >= 3600)
+    std::snprintf(buf, sizeof buf, "%ldh%02ldm", t / 3600, (t % 3600) / 60);
+  else
+    std::snprintf(buf, sizeof buf, "%ldm%02lds", t / 60, t % 60);
+  return buf;
+}
+
+struct CacheKey {
+  GenomeKey genome;
+  SceneKind kind;
+  Terrain terrain;
+  std::uint64_t map_seed;
+  std::uint64_t trial_seed;
+  auto operator<=>(const CacheKey&) const = default;
+};
+struct CacheValue {
+  TrialStatus status;
+  double fitness;
+};
+
+// One run in progress: the checkpointable state plus what a session needs around it.
+class Engine {
+ public:
+  Engine(const RunConfig& config, std::string dir, JobRunner& runner, CheckpointState state)
+      : config_(config), dir_(std::move(dir)), runner_(runner), s_(std::move(state)) {
+    for (const CacheEntry& e : s_.cache)
+      cache_[CacheKey{e.genome, e.scene.kind, e.scene.terrain, e.scene.map_seed, e.trial_seed}] =
+          CacheValue{e.status, e.fitness};
+    auto console = std::make_shared<spdlog::sinks::stdout_sink_mt>();
+    auto file =
+        std::make_shared<spdlog::sinks::basic_file_sink_mt>((fs::path(dir_) / "log.txt").string());
+    log_ = std::make_shared<spdlog::logger>("snakebot", spdlog::sinks_init_list{console, file});
+    log_->set_pattern("[%Y-%m-%d %H:%M:%S] %v");
+    log_->flush_on(spdlog::level::info);
+  }
+
+  spdlog::logger& log() { return *log_; }
+
+  // Fresh run: the first population of the first stage, evaluated and checkpointed.
+  EvolveOutcome start() {
+    s_.config_text = config_text(config_);
+    if (config_.approach == Approach::Canonical) {
+      s_.stage = 2;
+    } else if (!config_.seed_pool.empty()) {
+      load_pool_file();
+      s_.stage = 2;
+    } else {
+      s_.stage = 1;
+    }
+    log_->info(
+        "run {}: approach {}, seed {}, population {}, {} trial(s) per genome ({}), {} job slot(s)",
+        dir_, approach_name(config_.approach), config_.seed, config_.gp.population_size,
+        config_.trials, aggregate_name(config_.aggregate), runner_.parallelism());
+    begin_stage();
+    return run_loop();
+  }
+
+  EvolveOutcome resume() {
+    log_->info("resuming run {} at stage {}, generation {} ({} job slot(s))", dir_, s_.stage,
+               s_.generation, runner_.parallelism());
+    // Rows written after the checkpoint (if the run was killed between the two) are dropped.
+    write_stats(dir_, s_.stats_rows);
+    return run_loop();
+  }
+
+ private:
+  Sensing sensing() const { return s_.stage == 1 ? Sensing::Off : Sensing::On; }
+
+  std::uint32_t stage_cap() const {
+    if (config_.approach == Approach::Canonical) return config_.canonical_generations;
+    return s_.stage == 1 ? config_.stage1_generations : config_.stage2_generations;
+  }
+
+  SceneSpec scene() const {
+    if (s_.stage == 1) return SceneSpec{SceneKind::Plain, Terrain::Smooth, config_.map_seed};
+    return SceneSpec{SceneKind::Corridor, s_.terrain, config_.map_seed};
+  }
+
+  void load_pool_file() {
+    std::vector<Genome> pool =
+        read_genomes_file(config_.seed_pool, GenomeRules{Sensing::On, config_.gp.limits});
+    if (pool.empty()) throw InputError(config_.seed_pool + ": the pool holds no genome");
+    if (pool.size() > config_.gp.pool_size) pool.resize(config_.gp.pool_size);
+    s_.pool = pool;
+    s_.pool_fitness.assign(pool.size(), 0.0);
+    write_genomes_file((fs::path(dir_) / "pool.xml").string(), s_.pool, nullptr);
+    log_->info("stage 2 seeded from pool file {} ({} genomes)", config_.seed_pool, pool.size());
+  }
+
+  // Generation 0 of the current stage.
+  void begin_stage() {
+    s_.generation = 0;
+    s_.best.reset();
+    s_.best_fitness = 0;
+    s_.terrain = (s_.stage == 2 && config_.curriculum == Curriculum::AlwaysRough) ? Terrain::Rough
+                                                                                  : Terrain::Smooth;
+    const Approach approach = s_.stage == 1 ? Approach::Canonical : config_.approach;
+    s_.population =
+        initial_population(approach, s_.pool, config_.gp, sensing(), config_.seed, s_.stage);
+    log_->info("stage {}: {} on the {}, up to {} generations", s_.stage,
+               s_.stage == 1 ? "sensorless" : "with sensors", s_.stage == 1 ? "plain" : "corridor",
+               stage_cap());
+  }
+
+  EvolveOutcome run_loop() {
+    session_start_ = Clock::now();
+    session_cpu_start_ = cpu_seconds();
+    wall_at_session_start_ = s_.wall_seconds;
+    // A fresh stage's generation 0 has not been evaluated yet (no fitness values).
+    if (s_.fitness.size() != s_.population.size()) {
+      if (!evaluate_and_record()) return stopped();
+    }
+    while (true) {
+      if (stop_requested()) return stopped();
+      if (stage_over()) {
+        if (s_.stage == 1) {
+          hand_over_pool();
+          begin_stage();
+          s_.fitness.clear();
+          if (!evaluate_and_record()) return stopped();
+          continue;
+        }
+        return finish();
+      }
+      BreedingStats bs;
+      s_.population = next_generation(s_.population, s_.fitness, config_.gp, sensing(),
+                                      config_.seed, s_.stage, s_.generation + 1, &bs);
+      s_.operator_give_ups += bs.crossover_give_ups + bs.mutation_give_ups;
+      ++s_.generation;
+      s_.fitness.clear();
+      if (!evaluate_and_record()) return stopped();
+    }
+  }
+
+  bool stage_over() const {
+    const double best =
+        s_.fitness.empty() ? 0.0 : *std::max_element(s_.fitness.begin(), s_.fitness.end());
+    return best >= config_.target_fitness || s_.generation + 1 >= stage_cap();
+  }
+
+  void hand_over_pool() {
+    const auto idx = elite_indices(s_.fitness, config_.gp.pool_size);
+    s_.pool.clear();
+    s_.pool_fitness.clear();
+    for (std::size_t i : idx) {
+      s_.pool.push_back(s_.population[i]);
+      s_.pool_fitness.push_back(s_.fitness[i]);
+    }
+    write_genomes_file((fs::path(dir_) / "pool.xml").string(), s_.pool, &s_.pool_fitness);
+    log_->info("stage 1 ended at generation {}: pool of {} (best {:.2f}) written to pool.xml",
+               s_.generation, s_.pool.size(), s_.pool_fitness.empty() ? 0.0 : s_.pool_fitness[0]);
+    s_.stage = 2;
+  }
+
+  // Evaluates the current population (every trial of every genome, reusing known results),
+  // then writes its stats row, the best genome and a checkpoint. False if stopped midway.
+  bool evaluate_and_record() {
+    const auto t0 = Clock::now();
+    const SceneSpec sc = scene();
+    const std::vector<std::uint64_t> seeds = trial_seeds(config_, s_.stage, sc.terrain);
+    const std::size_t n = s_.population.size();
+    std::vector<GenomeKey> keys(n);
+    std::vector<std::string> requests;
+    std::vector<CacheKey> request_keys;
+    std::map<CacheKey, std::size_t> queued;
+    for (std::size_t i = 0; i < n; ++i) {
+      const std::string xml = genome_to_xml(s_.population[i]);
+      keys[i] = genome_key(xml);
+      for (std::uint64_t seed : seeds) {
+        const CacheKey k{keys[i], sc.kind, sc.terrain, sc.map_seed, seed};
+        if (cache_.contains(k) || queued.contains(k)) continue;
+        queued.emplace(k, requests.size());
+        requests.push_back(encode_request(TrialRequest{TrialSpec{sc, seed}, xml}));
+        request_keys.push_back(k);
+      }
+    }
+    const BatchResult batch = runner_.run(requests);
+    if (batch.outcome == BatchOutcome::Stopped) return false;
+    int errors = 0;
+    for (std::size_t j = 0; j < requests.size(); ++j) {
+      TrialResult r = decode_result(batch.replies[j], "reply to trial " + std::to_string(j));
+      if (r.status == TrialStatus::Error) {
+        if (errors++ < 3) log_->warn("trial error (fitness 0): {}", r.message);
+        r.fitness = 0;
+      }
+      if (!std::isfinite(r.fitness)) r.fitness = 0;
+      cache_[request_keys[j]] = CacheValue{r.status, r.fitness};
+      s_.cache.push_back(
+          CacheEntry{request_keys[j].genome, sc, request_keys[j].trial_seed, r.status, r.fitness});
+    }
+    s_.simulations += requests.size();
+    s_.evaluations += n * seeds.size();
+    s_.fitness.assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+      std::vector<double> f;
+      for (std::uint64_t seed : seeds)
+        f.push_back(cache_.at(CacheKey{keys[i], sc.kind, sc.terrain, sc.map_seed, seed}).fitness);
+      s_.fitness[i] = aggregate(f);
+    }
+    record(requests.size(), std::chrono::duration<double>(Clock::now() - t0).count());
+    return true;
+  }
+
+  double aggregate(std::vector<double>& f) const {
+    switch (config_.aggregate) {
+      case FitnessAggregate::Mean: {
+        double sum = 0;
+        for (double x : f)
+          sum += x;
+        return sum / static_cast<double>(f.size());
+      }
+      case FitnessAggregate::Median: {
+        std::sort(f.begin(), f.end());
+        const std::size_t m = f.size();
+        return m % 2 == 1 ? f[m / 2] : 0.5 * (f[m / 2 - 1] + f[m / 2]);
+      }
+      case FitnessAggregate::Minimum:
+        return *std::min_element(f.begin(), f.end());
+    }
+    return 0;
+  }
+
+  double wall_now() const {
+    return wall_at_session_start_ +
+           std::chrono::duration<double>(Clock::now() - session_start_).count();
+  }
+
+  void record(std::size_t simulated, double seconds) {
+    const GenerationStats g = generation_stats(s_.fitness, mean_tree_size(s_.population));
+    const std::size_t best_i = elite_indices(s_.fitness, 1).front();
+    if (!s_.best || s_.fitness[best_i] > s_.best_fitness) {
+      s_.best = s_.population[best_i];
+      s_.best_fitness = s_.fitness[best_i];
+      write_best(dir_, *s_.best, s_.best_fitness);
+    }
+    s_.wall_seconds = wall_now();
+    char row[512];
+    std::snprintf(row, sizeof row, "%u,%u,%llu,%llu,%s,%s,%s,%s,%s,%d,%.3f\n", s_.stage,
+                  s_.generation, static_cast<unsigned long long>(s_.evaluations),
+                  static_cast<unsigned long long>(s_.simulations), real_text(g.best).c_str(),
+                  real_text(g.mean).c_str(), real_text(g.median).c_str(), real_text(g.std).c_str(),
+                  real_text(g.mean_tree_size).c_str(), s_.terrain == Terrain::Rough ? 1 : 0,
+                  s_.wall_seconds);
+    s_.stats_rows += row;
+    write_stats(dir_, s_.stats_rows);
+
+    // Progress line: stage, generation, best, mean, evaluations/s, ETA.
+    const double rate =
+        seconds > 0
+            ? static_cast<double>(s_.population.size() * static_cast<std::size_t>(config_.trials)) /
+                  seconds
+            : 0;
+    generations_this_session_ += 1;
+    const double per_gen = std::chrono::duration<double>(Clock::now() - session_start_).count() /
+                           static_cast<double>(generations_this_session_);
+    const double left = static_cast<double>(remaining_generations()) * per_gen;
+    log_->info(
+        "stage {} gen {:>3}/{} best {:7.2f} mean {:7.2f} median {:7.2f}{} | {:6.1f} evals/s, {} "
+        "simulated | ETA {}",
+        s_.stage, s_.generation, stage_cap() - 1, g.best, g.mean, g.median,
+        s_.terrain == Terrain::Rough ? " rough" : "", rate, simulated, duration_text(left));
+
+    // Curriculum: rough terrain appears once the best reaches the threshold, and stays.
+    if (s_.stage == 2 && s_.terrain == Terrain::Smooth &&
+        config_.curriculum == Curriculum::RoughAfterThreshold &&
+        g.best >= config_.rough_threshold) {
+      s_.terrain = Terrain::Rough;
+      log_->info("best {:.2f} >= {:.0f}: rough terrain from generation {} on", g.best,
+                 config_.rough_threshold, s_.generation + 1);
+    }
+    write_checkpoint(dir_, s_);
+    write_summary(dir_, summary("running"));
+  }
+
+  std::uint32_t remaining_generations() const {
+    std::uint32_t left = stage_cap() - 1 - std::min(stage_cap() - 1, s_.generation);
+    if (s_.stage == 1) left += config_.stage2_generations;
+    return left;
+  }
+
+  RunSummary summary(const std::string& status) const {
+    RunSummary r;
+    r.status = status;
+    r.approach = std::string(approach_name(config_.approach));
+    r.seed = config_.seed;
+    r.best_fitness = s_.stage == 2 ? s_.best_fitness : 0.0;
+    r.stage = s_.stage;
+    r.generation = s_.generation;
+    r.evaluations = s_.evaluations;
+    r.simulations = s_.simulations;
+    r.wall_seconds = s_.wall_seconds;
+    r.reached_target = s_.stage == 2 && s_.best_fitness >= config_.target_fitness;
+    r.master_cpu_seconds = cpu_seconds() - session_cpu_start_;
+    r.ranks = runner_.ranks();
+    return r;
+  }
+
+  void log_cpu() {
+    const double wall = std::chrono::duration<double>(Clock::now() - session_start_).count();
+    const double cpu = cpu_seconds() - session_cpu_start_;
+    log_->info("this session: {:.1f} s wall, master process {:.1f} s CPU ({:.1f}% of a core)", wall,
+               cpu, wall > 0 ? 100.0 * cpu / wall : 0.0);
+  }
+
+  EvolveOutcome finish() {
+    s_.status = RunStatus::Finished;
+    s_.wall_seconds = wall_now();
+    write_checkpoint(dir_, s_);
+    write_summary(dir_, summary("finished"));
+    log_->info(
+        "finished: best fitness {:.2f} at stage {} generation {}; {} evaluations, {} simulations",
+        s_.best_fitness, s_.stage, s_.generation, s_.evaluations, s_.simulations);
+    log_cpu();
+    log_->info("results in {} (best.xml, best.txt, stats.csv, summary.json)", dir_);
+    return EvolveOutcome::Finished;
+  }
+
+  EvolveOutcome stopped() {
+    write_summary(dir_, summary("stopped"));
+    if (!fs::exists(fs::path(dir_) / kCheckpointFile)) {
+      log_->info(
+          "stopped by signal {} before the first generation was complete: nothing to resume; "
+          "start the run again",
+          stop_signal_number());
+      log_cpu();
+      return EvolveOutcome::Stopped;
+    }
+    log_->info(
+        "stopped by signal {} at a safe point; the checkpoint of stage {} generation {} is valid",
+        stop_signal_number(), s_.stage, s_.generation);
+    log_->info("resume with: snakebot evolve --resume {}", dir_);
+    log_cpu();
+    return EvolveOutcome::Stopped;
+  }
+
+  const RunConfig& config_;
+  std::string dir_;
+  JobRunner& runner_;
+  CheckpointState s_;
+  std::map<CacheKey, CacheValue> cache_;
+  std::shared_ptr<spdlog::logger> log_;
+  Clock::time_point session_start_;
+  double session_cpu_start_ = 0;
+  double wall_at_session_start_ = 0;
+  std::size_t generations_this_session_ = 0;
+};
+
+}  // namespace
+
+EvolveOutcome start_run(const RunConfig& config, const std::string& dir, JobRunner& runner) {
+  fs::create_directories(dir);
+  if (fs::exists(fs::path(dir) / kCheckpointFile))
+    throw InputError(dir + ": already holds a run (checkpoint.xml); resume it with --resume " +
+                     dir + " or choose another --out");
+  write_file_atomically((fs::path(dir) / "config.toml").string(), config_text(config));
+  Engine e(config, dir, runner, CheckpointState{});
+  return e.start();
+}
+
+EvolveOutcome resume_run(const RunConfig& config, CheckpointState checkpoint,
+                         const std::string& dir, JobRunner& runner) {
+  if (checkpoint.status == RunStatus::Finished) {
+    std::printf("%s: the run has already finished; nothing to resume\n", dir.c_str());
+    return EvolveOutcome::Finished;
+  }
+  Engine e(config, dir, runner, std::move(checkpoint));
+  return e.resume();
+}
+
+}  // namespace snakebot

@@ -1,0 +1,28 @@
+// The generation loop of one run: stages, curriculum, evaluation through a JobRunner (with reuse
+// of identical trials), statistics, checkpoints after every generation, graceful stop.
+#pragma once
+
+#include <string>
+
+#include "common/checkpoint.hpp"
+#include "master/dispatch.hpp"
+#include "master/run_config.hpp"
+
+namespace snakebot {
+
+enum class EvolveOutcome { Finished, Stopped };
+
+// Starts a new run of `config` in folder `dir` (created if needed; it must not hold a run).
+EvolveOutcome start_run(const RunConfig& config, const std::string& dir, JobRunner& runner);
+
+// Continues the run in `dir` from `checkpoint`, whose config `config` must equal in every key
+// that changes the evolution (checked by the caller, see evolution_differences()).
+EvolveOutcome resume_run(const RunConfig& config, CheckpointState checkpoint,
+                         const std::string& dir, JobRunner& runner);
+
+// The trial seeds of a stage and terrain: fixed, so a genome's fitness on a scene is a function
+// of the genome (and reused, not simulated again).
+std::vector<std::uint64_t> trial_seeds(const RunConfig& config, std::uint32_t stage,
+                                       Terrain terrain);
+
+}  // namespace snakebot

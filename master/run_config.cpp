@@ -1,0 +1,139 @@
+#include "master/run_config.hpp"
+
+#include <map>
+#include <sstream>
+
+#include "common/config_reader.hpp"
+#include "common/errors.hpp"
+
+namespace snakebot {
+
+std::string_view aggregate_name(FitnessAggregate a) {
+  switch (a) {
+    case FitnessAggregate::Mean:
+      return "mean";
+    case FitnessAggregate::Median:
+      return "median";
+    case FitnessAggregate::Minimum:
+      return "min";
+  }
+  return "?";
+}
+
+std::string_view curriculum_name(Curriculum c) {
+  switch (c) {
+    case Curriculum::RoughAfterThreshold:
+      return "threshold";
+    case Curriculum::AlwaysSmooth:
+      return "smooth";
+    case Curriculum::AlwaysRough:
+      return "rough";
+  }
+  return "?";
+}
+
+RunConfig read_run_config(const toml::table& table, const std::string& source) {
+  RunConfig c;
+  TableReader root(table, source);
+
+  TableReader run = root.sub("run");
+  c.approach = run.choice(
+      "approach", Approach::Gt,
+      {{"canonical", Approach::Canonical}, {"seeding", Approach::Seeding}, {"gt", Approach::Gt}});
+  c.seed = static_cast<std::uint64_t>(run.integer("seed", 1, 0, INT64_MAX));
+  c.canonical_generations =
+      static_cast<std::uint32_t>(run.integer("canonical_generations", 80, 1, 100000));
+  c.stage1_generations =
+      static_cast<std::uint32_t>(run.integer("stage1_generations", 40, 1, 100000));
+  c.stage2_generations =
+      static_cast<std::uint32_t>(run.integer("stage2_generations", 40, 1, 100000));
+  c.target_fitness = run.real("target_fitness", 120, 0, 1e9);
+  c.seed_pool = run.string("seed_pool", "");
+  if (!c.seed_pool.empty() && c.approach == Approach::Canonical)
+    run.fail("seed_pool", "needs approach \"seeding\" or \"gt\" (canonical GP has no pool)");
+  run.finish();
+
+  TableReader fit = root.sub("fitness");
+  c.trials = static_cast<int>(fit.integer("trials", 1, 1, 1000));
+  c.aggregate = fit.choice("aggregate", FitnessAggregate::Mean,
+                           {{"mean", FitnessAggregate::Mean},
+                            {"median", FitnessAggregate::Median},
+                            {"min", FitnessAggregate::Minimum}});
+  c.map_seed = static_cast<std::uint64_t>(fit.integer("map_seed", 1, 0, INT64_MAX));
+  c.curriculum = fit.choice("curriculum", Curriculum::RoughAfterThreshold,
+                            {{"threshold", Curriculum::RoughAfterThreshold},
+                             {"smooth", Curriculum::AlwaysSmooth},
+                             {"rough", Curriculum::AlwaysRough}});
+  c.rough_threshold = fit.real("rough_threshold", 60, 0, 1e9);
+  fit.finish();
+
+  TableReader gp = root.sub("gp");
+  c.gp = read_gp_def(gp);
+  c.sim = read_sim_def(root);
+
+  TableReader dispatch = root.sub("dispatch");
+  c.dispatch.poll_interval_us =
+      static_cast<int>(dispatch.integer("poll_interval_us", 1000, 10, 1000000));
+  c.dispatch.reply_timeout_s = dispatch.real("reply_timeout_s", 600, 1, 1e7);
+  dispatch.finish();
+
+  root.finish();
+  c.effective = root.effective();
+  return c;
+}
+
+RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides,
+                          const std::string& seed_override) {
+  toml::table t = parse_toml_file(path);
+  for (const std::string& o : overrides)
+    apply_override(t, o);
+  if (!seed_override.empty()) apply_override(t, "run.seed=" + seed_override);
+  return read_run_config(t, path);
+}
+
+std::string config_text(const RunConfig& c) {
+  std::ostringstream os;
+  os << "# Effective configuration of this run (defaults filled in), written by snakebot.\n"
+     << toml::toml_formatter(c.effective) << "\n";
+  return os.str();
+}
+
+namespace {
+void flatten(const toml::table& t, const std::string& prefix,
+             std::map<std::string, std::string>& out) {
+  for (const auto& [k, v] : t) {
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const toml::table* sub = v.as_table()) {
+      flatten(*sub, key, out);
+    } else {
+      std::ostringstream os;
+      v.visit([&](const auto& node) { os << toml::toml_formatter(node); });
+      out[key] = os.str();
+    }
+  }
+}
+}  // namespace
+
+std::vector<std::string> evolution_differences(const toml::table& before,
+                                               const toml::table& after) {
+  std::map<std::string, std::string> a;
+  std::map<std::string, std::string> b;
+  flatten(before, "", a);
+  flatten(after, "", b);
+  std::vector<std::string> diffs;
+  const auto ignored = [](const std::string& key) { return key.rfind("dispatch.", 0) == 0; };
+  for (const auto& [k, v] : a) {
+    if (ignored(k)) continue;
+    const auto it = b.find(k);
+    if (it == b.end())
+      diffs.push_back(k + ": " + v + " -> (absent)");
+    else if (it->second != v)
+      diffs.push_back(k + ": " + v + " -> " + it->second);
+  }
+  for (const auto& [k, v] : b)
+    if (!ignored(k) && !a.contains(k)) diffs.push_back(k + ": (absent) -> " + v);
+  return diffs;
+}
+
+}  // namespace snakebot

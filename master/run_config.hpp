@@ -1,0 +1,71 @@
+// The configuration of one evolution run, read from a TOML file (configs/*.toml) plus --set
+// overrides. Tables: [run] [fitness] [gp] [physics] [scene] [controller] [dispatch].
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "common/sim_def.hpp"
+#include "master/dispatch.hpp"
+#include "master/gp_def.hpp"
+#include "master/seeding.hpp"
+
+namespace snakebot {
+
+// How a genome's N trial fitnesses are combined into its fitness.
+enum class FitnessAggregate : std::uint8_t { Mean, Median, Minimum };
+
+// When the corridor's rough terrain is present (stage 2 and canonical).
+enum class Curriculum : std::uint8_t {
+  RoughAfterThreshold,  // smooth until the best fitness reaches rough_threshold, rough after
+                        // (paper)
+  AlwaysSmooth,
+  AlwaysRough,
+};
+
+struct RunConfig {
+  // [run]
+  Approach approach = Approach::Gt;
+  std::uint64_t seed = 1;                    // the run seed: every random stream derives from it
+  std::uint32_t canonical_generations = 80;  // generation cap of canonical GP's single stage
+  std::uint32_t stage1_generations = 40;     // cap of the sensorless stage on the plain
+  std::uint32_t stage2_generations = 40;     // cap of the stage with sensors in the corridor
+  double target_fitness = 120;               // a stage ends when its best reaches this
+  std::string seed_pool;                     // a pool file: skip stage 1 and seed stage 2 from it
+
+  // [fitness]
+  int trials = 1;  // trials per genome (N); 1 reproduces the paper
+  FitnessAggregate aggregate = FitnessAggregate::Mean;
+  std::uint64_t map_seed = 1;  // the corridor map (rough terrain) used during evolution
+  Curriculum curriculum = Curriculum::RoughAfterThreshold;
+  double rough_threshold = 60;  // best fitness that switches rough terrain on
+
+  GpDef gp;                  // [gp]
+  SimDef sim;                // [physics] [scene] [controller]
+  DispatchOptions dispatch;  // [dispatch]: how jobs reach workers; does not change results
+
+  toml::table effective;  // every key with its value, defaults filled in
+};
+
+// Reads a run config from a parsed table; `source` names the file in errors. Unknown keys, wrong
+// types and out-of-range values are InputErrors naming the key and the line.
+RunConfig read_run_config(const toml::table& table, const std::string& source);
+
+// Loads FILE, applies the --set overrides and --seed (if given), and reads it.
+RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides,
+                          const std::string& seed_override);
+
+// The effective config as TOML text (written into the run folder and the checkpoint).
+std::string config_text(const RunConfig& c);
+
+// Keys whose values differ between two effective configs, ignoring [dispatch] (which does not
+// change results). Each entry reads "key: old -> new".
+std::vector<std::string> evolution_differences(const toml::table& before, const toml::table& after);
+
+std::string_view aggregate_name(FitnessAggregate a);
+std::string_view curriculum_name(Curriculum c);
+
+}  // namespace snakebot

@@ -1,0 +1,74 @@
+#include "master/run_folder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <numbers>
+
+#include "common/checkpoint.hpp"
+#include "common/genome_xml.hpp"
+#include "common/infix.hpp"
+
+namespace snakebot {
+
+GenerationStats generation_stats(const std::vector<double>& fitness, double mean_tree_size) {
+  GenerationStats s;
+  s.mean_tree_size = mean_tree_size;
+  if (fitness.empty()) return s;
+  std::vector<double> sorted = fitness;
+  std::sort(sorted.begin(), sorted.end());
+  const std::size_t n = sorted.size();
+  s.best = sorted.back();
+  double sum = 0;
+  for (double f : sorted)
+    sum += f;
+  s.mean = sum / static_cast<double>(n);
+  s.median = n % 2 == 1 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
+  double sq = 0;
+  for (double f : sorted)
+    sq += (f - s.mean) * (f - s.mean);
+  s.std = n > 1 ? std::sqrt(sq / static_cast<double>(n - 1)) : 0.0;
+  return s;
+}
+
+void write_summary(const std::string& dir, const RunSummary& s) {
+  char buf[1024];
+  std::snprintf(buf, sizeof buf,
+                "{\n  \"status\": \"%s\",\n  \"approach\": \"%s\",\n  \"seed\": %llu,\n"
+                "  \"best_fitness\": %.17g,\n  \"stage\": %u,\n  \"generation\": %u,\n"
+                "  \"evaluations\": %llu,\n  \"simulations\": %llu,\n  \"wall_seconds\": %.3f,\n"
+                "  \"reached_target\": %s,\n  \"master_cpu_seconds\": %.3f,\n  \"ranks\": %d\n}\n",
+                s.status.c_str(), s.approach.c_str(), static_cast<unsigned long long>(s.seed),
+                s.best_fitness, s.stage, s.generation,
+                static_cast<unsigned long long>(s.evaluations),
+                static_cast<unsigned long long>(s.simulations), s.wall_seconds,
+                s.reached_target ? "true" : "false", s.master_cpu_seconds, s.ranks);
+  write_file_atomically((std::filesystem::path(dir) / "summary.json").string(), buf);
+}
+
+std::string describe_genome(const Genome& g) {
+  const Tree h = simplify(g.horizontal);
+  const Tree v = simplify(g.vertical, magnitude_bound(g.horizontal));
+  const LrfParams p = decode(g.lrf);
+  char lrf[256];
+  std::snprintf(
+      lrf, sizeof lrf, "LRF: orientation %.4f rad (%.1f deg), range %.1f cm, threshold %.4f rad\n",
+      p.orientation_rad, p.orientation_rad * 180.0 / std::numbers::pi, p.range_cm, p.threshold_rad);
+  return "horizontal = " + to_infix(h) + "\nvertical   = " + to_infix(v) + "\n" + lrf;
+}
+
+void write_best(const std::string& dir, const Genome& best, double fitness) {
+  namespace fs = std::filesystem;
+  write_genome_file((fs::path(dir) / "best.xml").string(), best);
+  char head[64];
+  std::snprintf(head, sizeof head, "fitness %.6g\n", fitness);
+  write_file_atomically((fs::path(dir) / "best.txt").string(), head + describe_genome(best));
+}
+
+void write_stats(const std::string& dir, const std::string& rows) {
+  write_file_atomically((std::filesystem::path(dir) / "stats.csv").string(),
+                        std::string(kStatsHeader) + "\n" + rows);
+}
+
+}  // namespace snakebot

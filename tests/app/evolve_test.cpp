@@ -1,0 +1,230 @@
+// `snakebot evolve` end to end on configs/smoke.toml: the run folder, identical results for 1, 2
+// and 3 ranks, SIGKILL + resume and SIGTERM + resume identical to an uninterrupted run, and the
+// errors (exit code 2) for bad configs and checkpoints.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include "common/checkpoint.hpp"
+#include "run_helpers.hpp"
+
+namespace snakebot::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const std::string kSmoke = std::string(SNAKEBOT_SOURCE_DIR) + "/configs/smoke.toml";
+
+std::string evolve(const std::string& out, const std::string& extra = "") {
+  return "evolve --config " + kSmoke + " --out " + out + " " + extra;
+}
+
+// The reference: an uninterrupted single-rank smoke run, computed once per test process (CTest
+// runs each test in its own process, possibly in parallel, hence the folder per test).
+const std::string& reference_run() {
+  static const std::string dir = [] {
+    const std::string d =
+        scratch_dir(std::string("reference_") +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+        "/run";
+    const CommandResult r = run_command(snakebot_command(evolve(d)));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return d;
+  }();
+  return dir;
+}
+
+void expect_same_run(const std::string& a, const std::string& b) {
+  EXPECT_EQ(stats_without_wall(a), stats_without_wall(b));
+  EXPECT_EQ(read_file(a + "/best.xml"), read_file(b + "/best.xml"));
+  EXPECT_EQ(read_file(a + "/pool.xml"), read_file(b + "/pool.xml"));
+}
+
+void wait_for_rows(const std::string& dir, int rows) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (stats_rows(dir) < rows && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+}
+
+TEST(Evolve, FinishesAndWritesTheRunFolder) {
+  const std::string& dir = reference_run();
+  for (const char* f : {"config.toml", "stats.csv", "best.xml", "best.txt", "pool.xml", "log.txt",
+                        "summary.json", "checkpoint.xml", "checkpoint.prev.xml"})
+    EXPECT_TRUE(fs::exists(fs::path(dir) / f)) << f;
+  const std::string summary = read_file(dir + "/summary.json");
+  EXPECT_THAT(summary, HasSubstr("\"status\": \"finished\""));
+  EXPECT_THAT(summary, HasSubstr("\"approach\": \"gt\""));
+  // Stage 1 (3 generations) then stage 2: the header and the rows in order.
+  const std::string stats = read_file(dir + "/stats.csv");
+  EXPECT_THAT(stats, HasSubstr("stage,generation,evaluations,simulations,best,mean,median,std,"
+                               "mean_tree_size,rough,wall_seconds\n1,0,"));
+  EXPECT_THAT(stats, HasSubstr("\n1,2,"));
+  EXPECT_THAT(stats, HasSubstr("\n2,0,"));
+  EXPECT_THAT(read_file(dir + "/log.txt"), HasSubstr("stage 2 gen"));
+}
+
+TEST(Evolve, IdenticalForOneTwoAndThreeRanks) {
+  const std::string base = scratch_dir("ranks");
+  for (int ranks : {2, 3}) {
+    const std::string dir = base + "/np" + std::to_string(ranks);
+    const CommandResult r = run_command(snakebot_command(evolve(dir), ranks));
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    expect_same_run(reference_run(), dir);
+  }
+}
+
+TEST(Evolve, KilledAtSeveralPointsAndResumedEndsIdentical) {
+  const std::string dir = scratch_dir("sigkill") + "/run";
+  int pid = start_background(snakebot_command(evolve(dir)), dir + ".log0");
+  wait_for_rows(dir, 2);
+  signal_and_wait(pid, SIGKILL);
+  // Resume and kill again further on, then resume to the end.
+  for (int rows : {4, 5}) {
+    pid = start_background(snakebot_command("evolve --resume " + dir),
+                           dir + ".log" + std::to_string(rows));
+    wait_for_rows(dir, rows);
+    signal_and_wait(pid, SIGKILL);
+  }
+  const CommandResult r = run_command(snakebot_command("evolve --resume " + dir));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_run(reference_run(), dir);
+}
+
+TEST(Evolve, SigtermStopsWithAValidCheckpointAndExitZero) {
+  const std::string dir = scratch_dir("sigterm") + "/run";
+  const int pid = start_background(snakebot_command(evolve(dir)), dir + ".log");
+  wait_for_rows(dir, 2);
+  EXPECT_EQ(signal_and_wait(pid, SIGTERM), 0);
+  EXPECT_THAT(read_file(dir + ".log"), HasSubstr("resume with: snakebot evolve --resume " + dir));
+  EXPECT_THAT(read_file(dir + "/summary.json"), HasSubstr("\"status\": \"stopped\""));
+  const CheckpointState cp = read_checkpoint(dir + "/checkpoint.xml");
+  EXPECT_EQ(cp.status, RunStatus::Running);
+  const CommandResult r = run_command(snakebot_command("evolve --resume " + dir));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_run(reference_run(), dir);
+}
+
+TEST(Evolve, SigtermUnderMpirunStopsEveryRankCleanly) {
+  const std::string dir = scratch_dir("sigterm_mpi") + "/run";
+  // USR1 is what Slurm's --signal=B:USR1 delivers to mpirun, which passes it on to the ranks.
+  const int pid = start_background(snakebot_command(evolve(dir), 3), dir + ".log");
+  wait_for_rows(dir, 2);
+  EXPECT_EQ(signal_and_wait(pid, SIGUSR1), 0) << read_file(dir + ".log");
+  EXPECT_THAT(read_file(dir + "/summary.json"), HasSubstr("\"status\": \"stopped\""));
+  const CommandResult r = run_command(snakebot_command("evolve --resume " + dir, 2));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_run(reference_run(), dir);
+}
+
+// The process id of the snakebot rank `rank` whose command line mentions `marker`, or -1.
+int find_rank_process(const std::string& marker, int rank) {
+  for (const auto& entry : fs::directory_iterator("/proc")) {
+    const std::string name = entry.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string cmdline = read_file(entry.path().string() + "/cmdline");
+    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
+    if (cmdline.find("snakebot evolve") == std::string::npos ||
+        cmdline.find(marker) == std::string::npos)
+      continue;
+    std::string env = read_file(entry.path().string() + "/environ");
+    std::replace(env.begin(), env.end(), '\0', '\n');
+    if (env.find("\nOMPI_COMM_WORLD_RANK=" + std::to_string(rank) + "\n") != std::string::npos)
+      return std::stoi(name);
+  }
+  return -1;
+}
+
+TEST(Evolve, AWorkerThatDiesEndsTheJobNamingItAndResumeContinues) {
+  const std::string dir = scratch_dir("deadworker") + "/run";
+  const int pid = start_background(snakebot_command(evolve(dir), 3), dir + ".log");
+  wait_for_rows(dir, 2);
+  const int worker = find_rank_process(dir, 2);
+  ASSERT_GT(worker, 0);
+  kill(worker, SIGKILL);
+  // mpirun notices the dead rank and ends the job; no hang.
+  EXPECT_NE(wait_for(pid), 0);
+  EXPECT_THAT(read_file(dir + ".log"), ::testing::ContainsRegex("rank 2|process rank 2"));
+  const CommandResult r = run_command(snakebot_command("evolve --resume " + dir, 2));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_same_run(reference_run(), dir);
+}
+
+TEST(Evolve, EachApproachHasItsStages) {
+  const std::string base = scratch_dir("approaches");
+  const CommandResult c =
+      run_command(snakebot_command(evolve(base + "/canonical", "--set run.approach=canonical")));
+  ASSERT_EQ(c.exit_code, 0) << c.output;
+  const std::string stats = read_file(base + "/canonical/stats.csv");
+  EXPECT_THAT(stats, HasSubstr("\n2,0,"));
+  EXPECT_THAT(stats, HasSubstr("\n2,3,"));  // canonical_generations = 4 in smoke.toml
+  EXPECT_THAT(stats, ::testing::Not(HasSubstr("\n1,")));
+  EXPECT_FALSE(fs::exists(base + "/canonical/pool.xml"));
+  const CommandResult s =
+      run_command(snakebot_command(evolve(base + "/seeding", "--set run.approach=seeding")));
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  // Stage 1 is the same for seeding and GT (same seed): the same pool.
+  EXPECT_EQ(read_file(base + "/seeding/pool.xml"), read_file(reference_run() + "/pool.xml"));
+  // Stage 2 from a pool file skips stage 1.
+  const CommandResult p = run_command(snakebot_command(
+      evolve(base + "/from_pool", "--seed-pool " + reference_run() + "/pool.xml")));
+  ASSERT_EQ(p.exit_code, 0) << p.output;
+  EXPECT_THAT(read_file(base + "/from_pool/stats.csv"), ::testing::Not(HasSubstr("\n1,")));
+}
+
+TEST(Evolve, BadConfigsAreExitCodeTwoNamingKeyAndLine) {
+  const std::string base = scratch_dir("badconfig");
+  const auto with_config = [&](const std::string& text) {
+    std::ofstream(base + "/bad.toml") << text;
+    return run_command(
+        snakebot_command("evolve --config " + base + "/bad.toml --out " + base + "/run"));
+  };
+  CommandResult r = with_config("[run]\napproach = \"gt\"\nsed = 3\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("bad.toml:3: unknown key \"run.sed\""));
+  r = with_config("[gp]\npopulation_size = \"many\"\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("bad.toml:2: key \"gp.population_size\" must be an integer"));
+  r = with_config("[gp]\nmutation_rate = 1.5\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("\"gp.mutation_rate\" = 1.5 is out of range"));
+  r = with_config("[run\n");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("bad.toml:1"));
+  r = run_command(snakebot_command("evolve --config /nonexistent.toml --out " + base + "/run"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(base + "/run/checkpoint.xml"));
+}
+
+TEST(Evolve, BadCheckpointsAreExitCodeTwoAndFallbackIsOnlyOnRequest) {
+  const std::string dir = scratch_dir("badcheckpoint") + "/run";
+  const int pid = start_background(snakebot_command(evolve(dir)), dir + ".log");
+  wait_for_rows(dir, 3);
+  signal_and_wait(pid, SIGKILL);
+  // Truncate the current checkpoint.
+  const std::string text = read_file(dir + "/checkpoint.xml");
+  std::ofstream(dir + "/checkpoint.xml", std::ios::trunc) << text.substr(0, text.size() / 2);
+  CommandResult r = run_command(snakebot_command("evolve --resume " + dir));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr(dir + "/checkpoint.xml"));
+  EXPECT_THAT(r.output, HasSubstr("--fallback-previous"));
+  // A config change that alters the evolution is refused, naming the key.
+  r = run_command(snakebot_command("evolve --resume " + dir +
+                                   " --fallback-previous --set gp.mutation_rate=0.5"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("gp.mutation_rate"));
+  r = run_command(snakebot_command("evolve --resume " + dir + " --fallback-previous"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("falling back to"));
+  expect_same_run(reference_run(), dir);
+}
+
+}  // namespace
+}  // namespace snakebot::testing
