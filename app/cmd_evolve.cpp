@@ -5,16 +5,13 @@
 #include <filesystem>
 #include <memory>
 
+#include "app/cluster.hpp"
 #include "app/commands.hpp"
-#include "common/checkpoint.hpp"
-#include "common/config_reader.hpp"
 #include "common/errors.hpp"
 #include "common/mpi_env.hpp"
 #include "common/stop_signal.hpp"
 #include "master/evolution.hpp"
 #include "master/run_config.hpp"
-#include "worker/serve.hpp"
-#include "worker/trial_service.hpp"
 
 namespace snakebot::app {
 
@@ -42,44 +39,12 @@ RunConfig effective_config(const EvolveArgs& a) {
   return load_run_config(path, sets, a.seed);
 }
 
-// The checkpoint to resume from; the previous one only when asked, and saying so.
-CheckpointState load_checkpoint(const EvolveArgs& a) {
-  const std::string current = (fs::path(a.resume) / kCheckpointFile).string();
-  const std::string previous = (fs::path(a.resume) / kPreviousCheckpointFile).string();
-  if (!fs::exists(current) && !fs::exists(previous))
-    throw InputError(a.resume + ": no checkpoint to resume from (is it a run folder?)");
-  try {
-    return read_checkpoint(current);
-  } catch (const InputError& e) {
-    if (!a.fallback_previous)
-      throw InputError(std::string(e.what()) +
-                       " (add --fallback-previous to resume from checkpoint.prev.xml)");
-    std::fprintf(stderr, "snakebot: %s\nsnakebot: falling back to %s, as asked\n", e.what(),
-                 previous.c_str());
-    return read_checkpoint(previous);
-  }
-}
-
 int run_master(const EvolveArgs& a, const RunConfig& config, JobRunner& runner) {
-  EvolveOutcome outcome;
-  if (!a.resume.empty()) {
-    CheckpointState cp = load_checkpoint(a);
-    const RunConfig stored =
-        read_run_config(parse_toml_text(cp.config_text, a.resume + " checkpoint config"),
-                        a.resume + " checkpoint config");
-    const auto diffs = evolution_differences(stored.effective, config.effective);
-    if (!diffs.empty()) {
-      std::string list;
-      for (const auto& d : diffs)
-        list += "\n  " + d;
-      throw InputError(a.resume +
-                       ": refusing to resume with a config that changes the evolution:" + list);
-    }
-    outcome = resume_run(config, std::move(cp), a.resume, runner);
-  } else {
-    outcome = start_run(config, a.out, runner);
-  }
-  (void)outcome;
+  if (!a.resume.empty())
+    continue_run(config, a.resume, runner,
+                 a.fallback_previous ? CheckpointFallback::Previous : CheckpointFallback::Never);
+  else
+    start_run(config, a.out, runner);
   return 0;
 }
 
@@ -96,31 +61,7 @@ int run_evolve(const EvolveArgs& a) {
     if (master) throw;
     return static_cast<int>(ExitCode::BadInput);
   }
-  const GenomeRules rules{Sensing::On, config.gp.limits};
-  if (!master) {
-    TrialRunner trials(config.sim);
-    serve_jobs([&](std::string_view r) { return handle_trial_request(r, trials, rules); },
-               config.dispatch.poll_interval_us);
-    return 0;
-  }
-  if (mpi.size() == 1) {
-    TrialRunner trials(config.sim);
-    InProcessRunner runner(
-        [&](std::string_view r) { return handle_trial_request(r, trials, rules); });
-    return run_master(a, config, runner);
-  }
-  // The dispatcher's destructor sends Stop to every worker, also when the master fails on bad
-  // input. A worker that died or hangs cannot be stopped that way: then every rank is aborted.
-  try {
-    MpiDispatcher dispatcher(mpi.size(), config.dispatch);
-    return run_master(a, config, dispatcher);
-  } catch (const RuntimeFailure& e) {
-    std::fprintf(
-        stderr,
-        "snakebot: failure: %s\nsnakebot: aborting all ranks; the last checkpoint stays valid\n",
-        e.what());
-    abort_all_ranks(static_cast<int>(ExitCode::Failure));
-  }
+  return run_cluster(mpi, config, [&](JobRunner& runner) { return run_master(a, config, runner); });
 }
 
 }  // namespace

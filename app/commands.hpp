@@ -17,5 +17,6 @@ void add_show_command(CLI::App& app, CommandRun& run);
 // [--trials N] [--trajectory FILE.csv] [--json] [--config FILE]`: trials of one genome.
 void add_eval_command(CLI::App& app, CommandRun& run);
 void add_evolve_command(CLI::App& app, CommandRun& run);
+void add_experiment_command(CLI::App& app, CommandRun& run);
 
 }  // namespace snakebot::app

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   snakebot::app::add_show_command(app, run);
   snakebot::app::add_eval_command(app, run);
   snakebot::app::add_evolve_command(app, run);
+  snakebot::app::add_experiment_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

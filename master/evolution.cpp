@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <map>
 
+#include "common/config_reader.hpp"
 #include "common/errors.hpp"
 #include "common/genome_key.hpp"
 #include "common/genome_xml.hpp"
@@ -423,6 +424,39 @@ EvolveOutcome resume_run(const RunConfig& config, CheckpointState checkpoint,
   }
   Engine e(config, dir, runner, std::move(checkpoint));
   return e.resume();
+}
+
+}  // namespace snakebot
+
+namespace snakebot {
+
+EvolveOutcome continue_run(const RunConfig& config, const std::string& dir, JobRunner& runner,
+                           CheckpointFallback fallback) {
+  const std::string current = (fs::path(dir) / kCheckpointFile).string();
+  const std::string previous = (fs::path(dir) / kPreviousCheckpointFile).string();
+  if (!fs::exists(current) && !fs::exists(previous))
+    throw InputError(dir + ": no checkpoint to resume from (is it a run folder?)");
+  CheckpointState cp;
+  try {
+    cp = read_checkpoint(current);
+  } catch (const InputError& e) {
+    if (fallback == CheckpointFallback::Never)
+      throw InputError(std::string(e.what()) +
+                       " (add --fallback-previous to resume from checkpoint.prev.xml)");
+    std::fprintf(stderr, "snakebot: %s\nsnakebot: falling back to %s, as asked\n", e.what(),
+                 previous.c_str());
+    cp = read_checkpoint(previous);
+  }
+  const std::string source = current + " (its config)";
+  const RunConfig stored = read_run_config(parse_toml_text(cp.config_text, source), source);
+  const auto diffs = evolution_differences(stored.effective, config.effective);
+  if (!diffs.empty()) {
+    std::string list;
+    for (const auto& d : diffs)
+      list += "\n  " + d;
+    throw InputError(dir + ": refusing to resume with a config that changes the evolution:" + list);
+  }
+  return resume_run(config, std::move(cp), dir, runner);
 }
 
 }  // namespace snakebot

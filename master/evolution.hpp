@@ -20,6 +20,15 @@ EvolveOutcome start_run(const RunConfig& config, const std::string& dir, JobRunn
 EvolveOutcome resume_run(const RunConfig& config, CheckpointState checkpoint,
                          const std::string& dir, JobRunner& runner);
 
+// Whether --resume may use checkpoint.prev.xml when checkpoint.xml is corrupt.
+enum class CheckpointFallback { Never, Previous };
+
+// Continues the run in `dir`: reads its checkpoint (the previous one only with
+// CheckpointFallback::Previous, and saying so), refuses a `config` that changes the evolution
+// (InputError naming the keys), and resumes.
+EvolveOutcome continue_run(const RunConfig& config, const std::string& dir, JobRunner& runner,
+                           CheckpointFallback fallback);
+
 // The trial seeds of a stage and terrain: fixed, so a genome's fitness on a scene is a function
 // of the genome (and reused, not simulated again).
 std::vector<std::uint64_t> trial_seeds(const RunConfig& config, std::uint32_t stage,

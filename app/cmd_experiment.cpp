@@ -1,0 +1,137 @@
+// snakebot experiment: every (approach, run) pair of an experiment file, one after the other, on
+// the ranks the command was started with. Run again with the same command, it skips finished
+// runs and resumes unfinished ones.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "app/cluster.hpp"
+#include "app/commands.hpp"
+#include "common/checkpoint.hpp"
+#include "common/errors.hpp"
+#include "common/stop_signal.hpp"
+#include "master/evolution.hpp"
+#include "master/experiment.hpp"
+
+namespace snakebot::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ExperimentArgs {
+  std::string config;
+  std::string out;
+  std::vector<std::string> sets;
+  long task = -1;
+  bool list_tasks = false;
+};
+
+bool run_finished(const std::string& dir) {
+  std::ifstream in(fs::path(dir) / "summary.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str().find("\"status\": \"finished\"") != std::string::npos;
+}
+
+// The experiment folder remembers its design: running it again with another design is refused.
+void check_or_write_design(const Experiment& e, const std::string& out) {
+  fs::create_directories(out);
+  const fs::path file = fs::path(out) / "experiment.toml";
+  if (fs::exists(file)) {
+    std::ifstream in(file);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    if (ss.str() != e.effective_text)
+      throw InputError(file.string() +
+                       ": this folder holds an experiment with another design; "
+                       "use another --out, or the same config and --set options as before");
+    return;
+  }
+  write_file_atomically(file.string(), e.effective_text);
+}
+
+int run_tasks(const ExperimentArgs& a, const Experiment& e, JobRunner& runner) {
+  check_or_write_design(e, a.out);
+  std::size_t finished = 0;
+  for (const ExperimentTask& t : e.tasks) {
+    if (a.task >= 0 && t.index != static_cast<std::size_t>(a.task)) continue;
+    if (stop_requested()) break;
+    if (run_finished(t.dir)) {
+      std::printf("experiment: %s/%s finished already, skipped\n", t.approach.c_str(),
+                  run_folder_name(t.run).c_str());
+      ++finished;
+      continue;
+    }
+    std::printf("experiment: task %zu of %zu: %s run %d (seed %llu) in %s\n", t.index + 1,
+                e.tasks.size(), t.approach.c_str(), t.run,
+                static_cast<unsigned long long>(t.config.seed), t.dir.c_str());
+    std::fflush(stdout);
+    const EvolveOutcome o = fs::exists(fs::path(t.dir) / kCheckpointFile)
+                                ? continue_run(t.config, t.dir, runner, CheckpointFallback::Never)
+                                : start_run(t.config, t.dir, runner);
+    if (o == EvolveOutcome::Stopped) break;
+    ++finished;
+  }
+  const std::size_t wanted = a.task >= 0 ? 1 : e.tasks.size();
+  if (finished < wanted) {
+    std::printf(
+        "experiment: stopped with %zu of %zu runs finished; run the same command again to "
+        "continue\n",
+        finished, wanted);
+  } else {
+    std::printf("experiment: %zu runs finished in %s; report with: snakebot report %s\n", finished,
+                a.out.c_str(), a.out.c_str());
+  }
+  return 0;
+}
+
+int run_experiment(const ExperimentArgs& a) {
+  MpiEnvironment mpi(nullptr, nullptr);
+  install_stop_handlers();
+  Experiment e;
+  try {
+    e = read_experiment(a.config, a.out, a.sets);
+    if (a.task >= static_cast<long>(e.tasks.size()))
+      throw InputError("--task " + std::to_string(a.task) +
+                       " is out of range: the experiment has " + std::to_string(e.tasks.size()) +
+                       " tasks (0.." + std::to_string(e.tasks.size() - 1) + ")");
+  } catch (const InputError&) {
+    // Every rank reads the same files and fails alike; only the master says so.
+    if (mpi.rank() == 0) throw;
+    return static_cast<int>(ExitCode::BadInput);
+  }
+  if (a.list_tasks) {
+    if (mpi.rank() == 0)
+      for (const ExperimentTask& t : e.tasks)
+        std::printf("%zu %s %d %llu %s\n", t.index, t.approach.c_str(), t.run,
+                    static_cast<unsigned long long>(t.config.seed), t.dir.c_str());
+    return 0;
+  }
+  return run_cluster(mpi, e.tasks.front().config,
+                     [&](JobRunner& runner) { return run_tasks(a, e, runner); });
+}
+
+}  // namespace
+
+void add_experiment_command(CLI::App& app, CommandRun& run) {
+  auto args = std::make_shared<ExperimentArgs>();
+  CLI::App* cmd =
+      app.add_subcommand("experiment",
+                         "Run every (approach, run) pair of an experiment (skips finished runs, "
+                         "resumes unfinished ones)");
+  cmd->add_option("--config", args->config, "Experiment file, e.g. configs/paper.toml")->required();
+  cmd->add_option("--out", args->out, "Experiment folder")->required();
+  cmd->add_option("--set", args->sets,
+                  "Override a key of the experiment file, e.g. --set experiment.runs=5")
+      ->take_all();
+  cmd->add_option("--task", args->task,
+                  "Run only task N (0-based, approaches x runs in order; the Slurm array index)");
+  cmd->add_flag("--list-tasks", args->list_tasks,
+                "Print every task: index, approach, run, seed, folder; run nothing");
+  cmd->callback([args, &run] { run = [args] { return run_experiment(*args); }; });
+}
+
+}  // namespace snakebot::app

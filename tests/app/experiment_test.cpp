@@ -1,0 +1,78 @@
+// `snakebot experiment` on configs/smoke-experiment.toml: every (approach, run) pair in its own
+// folder, seeds derived from the experiment seed, skip-finished on a second invocation, one task
+// alone (the Slurm array's way), and a changed design refused.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "run_helpers.hpp"
+
+namespace snakebot::testing {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const std::string kSmokeExperiment =
+    std::string(SNAKEBOT_SOURCE_DIR) + "/configs/smoke-experiment.toml";
+
+TEST(Experiment, RunsEveryPairThenSkipsThemWhenRunAgain) {
+  const std::string out = scratch_dir("experiment") + "/exp";
+  const std::string cmd = "experiment --config " + kSmokeExperiment + " --out " + out;
+  const CommandResult first = run_command(snakebot_command(cmd, 3));
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  for (const char* approach : {"canonical", "seeding", "gt"})
+    for (const char* run : {"run-00", "run-01"}) {
+      const std::string dir = out + "/" + approach + "/" + run;
+      EXPECT_THAT(read_file(dir + "/summary.json"), HasSubstr("\"status\": \"finished\"")) << dir;
+      EXPECT_THAT(read_file(dir + "/config.toml"),
+                  HasSubstr(std::string("approach = '") + approach));
+    }
+  EXPECT_TRUE(fs::exists(out + "/experiment.toml"));
+  // Different runs got different seeds, hence different results.
+  EXPECT_NE(read_file(out + "/gt/run-00/stats.csv"), read_file(out + "/gt/run-01/stats.csv"));
+  const CommandResult again = run_command(snakebot_command(cmd));
+  EXPECT_EQ(again.exit_code, 0);
+  EXPECT_THAT(again.output, HasSubstr("gt/run-01 finished already, skipped"));
+  EXPECT_THAT(again.output, ::testing::Not(HasSubstr("task ")));
+}
+
+TEST(Experiment, OneTaskAloneMatchesTheSameTaskInTheWholeExperiment) {
+  const std::string base = scratch_dir("experiment_task");
+  const std::string list = run_command(snakebot_command("experiment --config " + kSmokeExperiment +
+                                                        " --out " + base + "/a --list-tasks"))
+                               .output;
+  EXPECT_THAT(list, HasSubstr("4 gt 0 "));
+  EXPECT_THAT(list, HasSubstr(base + "/a/gt/run-00"));
+  const CommandResult one = run_command(snakebot_command("experiment --config " + kSmokeExperiment +
+                                                         " --out " + base + "/a --task 4"));
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  EXPECT_TRUE(fs::exists(base + "/a/gt/run-00/summary.json"));
+  EXPECT_FALSE(fs::exists(base + "/a/gt/run-01"));
+  // The same task run by `snakebot evolve` with the seed the list gives is the same run.
+  const std::string seed =
+      list.substr(list.find("4 gt 0 ") + 7,
+                  list.find(' ', list.find("4 gt 0 ") + 7) - list.find("4 gt 0 ") - 7);
+  const CommandResult evolve = run_command(snakebot_command(
+      "evolve --config " + std::string(SNAKEBOT_SOURCE_DIR) +
+      "/configs/smoke.toml --set run.approach=gt --seed " + seed + " --out " + base + "/b"));
+  ASSERT_EQ(evolve.exit_code, 0) << evolve.output;
+  EXPECT_EQ(stats_without_wall(base + "/a/gt/run-00"), stats_without_wall(base + "/b"));
+  const CommandResult bad = run_command(snakebot_command("experiment --config " + kSmokeExperiment +
+                                                         " --out " + base + "/a --task 99"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("--task 99 is out of range"));
+}
+
+TEST(Experiment, AnotherDesignInTheSameFolderIsRefused) {
+  const std::string out = scratch_dir("experiment_design") + "/exp";
+  const std::string cmd = "experiment --config " + kSmokeExperiment + " --out " + out + " --task 0";
+  ASSERT_EQ(run_command(snakebot_command(cmd)).exit_code, 0);
+  const CommandResult r = run_command(snakebot_command(cmd + " --set experiment.runs=3"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("holds an experiment with another design"));
+}
+
+}  // namespace
+}  // namespace snakebot::testing
