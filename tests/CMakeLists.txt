@@ -36,3 +36,8 @@ function(snakebot_add_mpi_test name src ranks)
 endfunction()
 
 snakebot_add_mpi_test(mpi_roundtrip_test mpi/roundtrip_test.cpp 2)
+
+# libFuzzer targets (tests/fuzz/), run for a bounded time by scripts/fuzz.sh.
+if(SNAKEBOT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
