@@ -128,8 +128,10 @@ std::vector<pugi::xml_node> element_children(const ReadContext& ctx, const pugi:
   for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) {
     if (c.type() == pugi::node_element)
       out.push_back(c);
-    else if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
-      // Point at the text itself, not at the whitespace that leads to it.
+    else if ((c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) &&
+             !trimmed(c.value()).empty()) {
+      // Whitespace is layout (kept only if the caller parsed with parse_ws_pcdata); other text is
+      // an error. Point at the text itself, not at the whitespace that leads to it.
       const std::string_view text = c.value();
       const std::size_t lead = std::min(text.find_first_not_of(" \t\r\n"), text.size());
       const std::ptrdiff_t at = c.offset_debug();
@@ -311,8 +313,9 @@ std::vector<GenomeRecord> read_pool(const ReadContext& ctx, const pugi::xml_node
 std::string read_text_file(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status))
+  if (!ec && !std::filesystem::exists(status))
     throw InputError(located(path, 0, "cannot open: no such file"));
+  if (ec) throw InputError(located(path, 0, "cannot open: " + ec.message()));
   // A fifo or a device could block or never end.
   if (!std::filesystem::is_regular_file(status))
     throw InputError(located(path, 0, "not a regular file"));

@@ -232,20 +232,27 @@ class Simplifier {
   double adf_bound_;
 };
 
+// A tree the functions below can walk: complete, and of known symbols only.
+bool walkable(const Tree& t) {
+  for (const Node& n : t.nodes)
+    if (static_cast<std::size_t>(n.symbol) >= kSymbolCount) return false;
+  return t.well_formed();
+}
+
 }  // namespace
 
 std::string to_infix(const Tree& tree) {
-  if (!tree.well_formed()) return "<not a complete tree>";
+  if (!walkable(tree)) return "<not a complete tree>";
   return print(tree, 0).text;
 }
 
 double magnitude_bound(const Tree& tree, double adf_bound) {
-  if (!tree.well_formed()) return kInf;
+  if (!walkable(tree)) return kInf;
   return bound_at(tree.nodes, 0, adf_bound).bound;
 }
 
 Tree simplify(const Tree& tree, double adf_bound) {
-  if (!tree.well_formed()) return tree;
+  if (!walkable(tree)) return tree;
   return Tree{Simplifier(adf_bound).run(tree, 0)};
 }
 

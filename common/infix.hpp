@@ -8,7 +8,8 @@
 
 namespace snakebot {
 
-// Infix text of a well-formed tree, e.g. "0.45 * sin(segment_id + time)". Binary operators are
+// Infix text of a well-formed tree ("<not a complete tree>" otherwise), e.g. "0.45 * sin(segment_id
+// + time)". Binary operators are
 // + - * / ("/" is the protected division of the GP: 1 where |divisor| < kDivisionGuard);
 // parentheses where precedence needs them and around a right operand of equal precedence
 // (floating-point a + (b + c) is not (a + b) + c).
@@ -30,6 +31,7 @@ double magnitude_bound(const Tree& tree,
 // and, where x provably stays finite (magnitude_bound), x*0 = 0, x-x = 0, x/x = 1 (also right
 // for |x| < kDivisionGuard, where protected division gives 1). Folds never produce a non-finite
 // constant. `adf_bound` as for magnitude_bound (for a vertical tree: the horizontal tree's bound).
+// A tree that is not well formed is returned unchanged. Recursion depth is the tree's depth.
 Tree simplify(const Tree& tree, double adf_bound = std::numeric_limits<double>::infinity());
 
 }  // namespace snakebot

@@ -176,6 +176,14 @@ TEST(GenomeXml, EmbeddedGenomeErrorsNameTheLineOfTheWholeDocument) {
   }
 }
 
+TEST(GenomeXml, EmbeddedGenomeIgnoresLayoutWhitespaceKeptByTheCallersParse) {
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(kExample,
+                              pugi::parse_default | pugi::parse_ws_pcdata | pugi::parse_comments));
+  EXPECT_EQ(genome_from_node(doc.child("genome"), "ws", kExample),
+            genome_from_xml(kExample, "example"));
+}
+
 TEST(GenomeXml, FilesAreWrittenAtomicallyAndRead) {
   const auto dir = std::filesystem::temp_directory_path() /
                    (std::string("snakebot_genome_xml_test_") + std::to_string(::getpid()));

@@ -44,6 +44,7 @@ TEST(Infix, PrintsWithPrecedenceAndNeededParentheses) {
   EXPECT_EQ(infix({kAdd, c(-0.5), kTime}), "-0.5 + time");
   EXPECT_EQ(infix({c(0.1)}), "0.1");
   EXPECT_EQ(infix({kAdd, kTime}), "<not a complete tree>");
+  EXPECT_EQ(infix({Node{static_cast<Symbol>(99), 0.0}}), "<not a complete tree>");
 }
 
 TEST(Simplify, FoldsConstantsThroughTheEvaluator) {
