@@ -377,6 +377,17 @@ void add_declaration(pugi::xml_document& doc) {
   decl.append_attribute("encoding") = "UTF-8";
 }
 
+// The element name of a symbol as a C string (pugixml's interface), built once.
+const char* element_name(Symbol s) {
+  static const std::array<std::string, kSymbolCount> names = [] {
+    std::array<std::string, kSymbolCount> out;
+    for (std::size_t i = 0; i < kSymbolCount; ++i)
+      out[i] = symbol_name(static_cast<Symbol>(i));
+    return out;
+  }();
+  return names[static_cast<std::size_t>(s)].c_str();
+}
+
 void append_tree(pugi::xml_node holder, const Tree& tree) {
   // Each open element with the number of operands it still waits for.
   struct Open {
@@ -386,7 +397,7 @@ void append_tree(pugi::xml_node holder, const Tree& tree) {
   std::vector<Open> open{{holder, 1}};
   for (const Node& n : tree.nodes) {
     Open& top = open.back();
-    pugi::xml_node e = top.node.append_child(std::string(symbol_name(n.symbol)).c_str());
+    pugi::xml_node e = top.node.append_child(element_name(n.symbol));
     --top.owed;
     if (n.symbol == Symbol::Constant) e.append_attribute("value") = format_double(n.value).c_str();
     if (arity(n.symbol) > 0)
