@@ -302,7 +302,7 @@ pugi::xml_node parse_document(pugi::xml_document& doc, std::string_view xml,
 }
 
 std::vector<GenomeRecord> read_pool(const ReadContext& ctx, const pugi::xml_node& root) {
-  check_attributes(ctx, root, {"version"});
+  check_attributes(ctx, root, {"version", "label"});
   check_version(ctx, root, VersionRule::Required);
   std::vector<GenomeRecord> out;
   for (const pugi::xml_node& g : element_children(ctx, root))
@@ -457,21 +457,35 @@ std::string genome_to_xml(const Genome& genome) {
   return document_text(doc);
 }
 
-std::string genomes_to_xml(const std::vector<Genome>& genomes, const std::vector<double>* fitness) {
+void append_genomes(pugi::xml_node parent, const std::vector<Genome>& genomes,
+                    const std::vector<double>* fitness) {
   if (fitness && fitness->size() != genomes.size())
-    throw std::invalid_argument("genomes_to_xml: " + std::to_string(fitness->size()) +
+    throw std::invalid_argument("append_genomes: " + std::to_string(fitness->size()) +
                                 " fitness values for " + std::to_string(genomes.size()) +
                                 " genomes");
-  pugi::xml_document doc;
-  add_declaration(doc);
-  pugi::xml_node pool = doc.append_child("genomes");
+  pugi::xml_node pool = parent.append_child("genomes");
   pool.append_attribute("version") = kGenomeFormatVersion;
   for (std::size_t i = 0; i < genomes.size(); ++i) {
     GenomeRecord r{genomes[i], std::nullopt, {}};
     if (fitness) r.fitness = (*fitness)[i];
     append_genome(pool, r);
   }
+}
+
+std::string genomes_to_xml(const std::vector<Genome>& genomes, const std::vector<double>* fitness) {
+  pugi::xml_document doc;
+  add_declaration(doc);
+  append_genomes(doc, genomes, fitness);
   return document_text(doc);
+}
+
+std::vector<GenomeRecord> genome_records_from_node(const pugi::xml_node& element,
+                                                   const std::string& source,
+                                                   std::string_view document_text,
+                                                   const GenomeRules& rules) {
+  const ReadContext ctx{source, document_text, rules};
+  if (std::strcmp(element.name(), "genomes") == 0) return read_pool(ctx, element);
+  return {read_genome_element(ctx, element, VersionRule::Required)};
 }
 
 GenomeRecord genome_record_from_node(const pugi::xml_node& genome_element,

@@ -64,6 +64,14 @@ Genome genome_from_node(const pugi::xml_node& genome_element, const std::string&
 GenomeRecord genome_record_from_node(const pugi::xml_node& genome_element,
                                      const std::string& source, std::string_view document_text,
                                      const GenomeRules& rules = {});
+// Appends <genomes version="1"> with the genomes (each with fitness[i] if given) to `parent`.
+void append_genomes(pugi::xml_node parent, const std::vector<Genome>& genomes,
+                    const std::vector<double>* fitness = nullptr);
+// Reads a <genomes> element (all its genomes) or a <genome> element (one record).
+std::vector<GenomeRecord> genome_records_from_node(const pugi::xml_node& element,
+                                                   const std::string& source,
+                                                   std::string_view document_text,
+                                                   const GenomeRules& rules = {});
 
 // The shortest decimal that reads back bit-identical (std::to_chars), e.g. "0.1", "1e-300".
 std::string format_double(double value);

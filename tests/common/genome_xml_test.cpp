@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "common/errors.hpp"
 #include "common/random_genome.hpp"
@@ -182,6 +183,27 @@ TEST(GenomeXml, EmbeddedGenomeIgnoresLayoutWhitespaceKeptByTheCallersParse) {
                               pugi::parse_default | pugi::parse_ws_pcdata | pugi::parse_comments));
   EXPECT_EQ(genome_from_node(doc.child("genome"), "ws", kExample),
             genome_from_xml(kExample, "example"));
+}
+
+TEST(GenomeXml, EmbeddedPoolRoundTrip) {
+  Rng rng = derive_rng(6, 0, 0, 0, StreamPurpose::Test);
+  const std::vector<Genome> pool = {testing::random_genome(rng, 5), testing::random_genome(rng, 5)};
+  const std::vector<double> fitness = {0.5, 0.25};
+  pugi::xml_document doc;
+  pugi::xml_node checkpoint = doc.append_child("checkpoint");
+  append_genomes(checkpoint, pool, &fitness);
+  std::ostringstream out;
+  doc.save(out);
+  const std::string text = out.str();
+  pugi::xml_document again;
+  ASSERT_TRUE(again.load_string(text.c_str()));
+  const std::vector<GenomeRecord> back =
+      genome_records_from_node(again.child("checkpoint").child("genomes"), "ckpt", text);
+  ASSERT_EQ(back.size(), 2u);
+  for (std::size_t i = 0; i < pool.size(); ++i) {
+    EXPECT_TRUE(testing::bit_identical(back[i].genome, pool[i]));
+    EXPECT_EQ(back[i].fitness, fitness[i]);
+  }
 }
 
 TEST(GenomeXml, FilesAreWrittenAtomicallyAndRead) {
