@@ -283,7 +283,7 @@ pugi::xml_node parse_document(pugi::xml_document& doc, std::string_view xml,
   // pugixml would stop at a NUL and could accept a truncated prefix: refuse it outright.
   if (const std::size_t nul = xml.find('\0'); nul != std::string_view::npos)
     throw InputError(located(source, line_of_offset(xml, static_cast<std::ptrdiff_t>(nul)),
-                             "the document contains a NUL byte"));
+                             "the document contains a NUL byte (genome files are UTF-8 text)"));
   const pugi::xml_parse_result r =
       doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
   if (!r)

@@ -477,6 +477,16 @@ TEST(GenomeXmlRules, EveryTruncationOfAValidDocumentIsRejected) {
   EXPECT_EQ(read_error(xml.substr(0, complete)), "");
 }
 
+TEST(GenomeXmlRules, EveryTruncationOfAPoolIsRejected) {
+  Rng rng = derive_rng(8, 0, 0, 0, StreamPurpose::Test);
+  const std::string xml =
+      genomes_to_xml({testing::random_genome(rng, 3), testing::random_genome(rng, 3)});
+  const std::size_t complete = xml.rfind("</genomes>") + std::string("</genomes>").size();
+  for (std::size_t n = 0; n < complete; ++n)
+    EXPECT_THROW(genomes_from_xml(xml.substr(0, n), "p.xml"), InputError) << n << " bytes";
+  EXPECT_EQ(genomes_from_xml(xml.substr(0, complete), "p.xml").size(), 2u);
+}
+
 TEST(GenomeXmlRules, PoolDocuments) {
   const std::string genome =
       R"(<genome><lrf orientation="1" range="2" threshold="3"/>)"
