@@ -9,9 +9,7 @@
 namespace snakebot {
 
 namespace {
-long line_of(const toml::node& n) {
-  return static_cast<long>(n.source().begin.line);
-}
+long line_of(const toml::node& n) { return static_cast<long>(n.source().begin.line); }
 
 std::string describe_parse_error(const toml::parse_error& e, const std::string& source) {
   return located(source, static_cast<long>(e.source().begin.line), std::string(e.description()));
@@ -39,7 +37,8 @@ toml::table parse_toml_text(std::string_view text, const std::string& source) {
 void apply_override(toml::table& table, std::string_view assignment) {
   const auto eq = assignment.find('=');
   const std::string where = "--set " + std::string(assignment);
-  if (eq == std::string_view::npos || eq == 0) throw InputError(where + ": expected key=value");
+  if (eq == std::string_view::npos || eq == 0)
+    throw InputError(where + ": expected key=value");
   std::string key(assignment.substr(0, eq));
   std::string value(assignment.substr(eq + 1));
   key.erase(std::remove_if(key.begin(), key.end(), ::isspace), key.end());
@@ -50,8 +49,7 @@ void apply_override(toml::table& table, std::string_view assignment) {
   } catch (const toml::parse_error&) {
     try {
       std::string quoted = "v = \"";
-      for (char c : value)
-        quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+      for (char c : value) quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
       parsed = toml::parse(quoted + "\"", std::string_view("--set"));
     } catch (const toml::parse_error& e) {
       throw InputError(where + ": " + std::string(e.description()));
@@ -62,8 +60,7 @@ void apply_override(toml::table& table, std::string_view assignment) {
   std::size_t start = 0;
   while (true) {
     const auto dot = key.find('.', start);
-    const std::string part =
-        key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     if (part.empty()) throw InputError(where + ": empty key component");
     if (dot == std::string::npos) {
       t->insert_or_assign(part, *parsed.get("v"));
@@ -178,8 +175,7 @@ TableReader TableReader::sub(std::string_view key) {
 void TableReader::finish() const {
   for (const auto& [k, node] : *table_) {
     if (std::find(read_.begin(), read_.end(), k.str()) == read_.end())
-      throw InputError(
-          located(source_, line_of(node), "unknown key \"" + full_key(k.str()) + "\""));
+      throw InputError(located(source_, line_of(node), "unknown key \"" + full_key(k.str()) + "\""));
   }
 }
 

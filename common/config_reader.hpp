@@ -4,12 +4,12 @@
 #pragma once
 
 #include <cstdint>
-#include <initializer_list>
 #include <memory>
+#include <vector>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 #include <utility>
-#include <vector>
 
 #include <toml++/toml.h>
 
@@ -47,8 +47,7 @@ class TableReader {
     for (const auto& [name, value] : options)
       if (name == got) return value;
     std::string names;
-    for (const auto& [name, value] : options)
-      names += (names.empty() ? "" : ", ") + std::string(name);
+    for (const auto& [name, value] : options) names += (names.empty() ? "" : ", ") + std::string(name);
     fail(key, "must be one of " + names + ", not \"" + got + "\"");
   }
 
@@ -73,7 +72,7 @@ class TableReader {
   std::string prefix_;
   std::vector<std::string> read_;
   std::shared_ptr<toml::table> root_effective_;  // shared by a reader and its sub-readers
-  toml::table* effective_;                       // this reader's table inside it
+  toml::table* effective_;                         // this reader's table inside it
 };
 
 }  // namespace snakebot

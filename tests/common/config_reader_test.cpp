@@ -67,9 +67,8 @@ TEST(ConfigReader, ChoiceAcceptsOnlyItsNames) {
   enum class Mode { Plain, Corridor };
   const toml::table t = parse_toml_text("scene = \"tunnel\"\n", "c.toml");
   TableReader r(t, "c.toml");
-  const std::string e = error_of([&] {
-    r.choice("scene", Mode::Plain, {{"plain", Mode::Plain}, {"corridor", Mode::Corridor}});
-  });
+  const std::string e = error_of(
+      [&] { r.choice("scene", Mode::Plain, {{"plain", Mode::Plain}, {"corridor", Mode::Corridor}}); });
   EXPECT_THAT(e, HasSubstr("must be one of plain, corridor"));
 }
 
