@@ -44,3 +44,8 @@ snakebot_add_mpi_test(mpi_dispatch_test mpi/dispatch_test.cpp 2 4)
 
 # End-to-end tests of the snakebot executable (evolve, resume, signals, ranks).
 snakebot_add_unit_tests(app_tests app snakebot_master)
+
+# libFuzzer targets (tests/fuzz/), run for a bounded time by scripts/fuzz.sh.
+if(SNAKEBOT_FUZZ)
+  add_subdirectory(fuzz)
+endif()
