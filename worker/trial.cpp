@@ -22,9 +22,10 @@ unsigned long ode_seed_of(std::uint64_t trial_seed) {
 
 namespace {
 
-std::string format(const char* fmt, double a, double b, double c) {
+// "t = 1.24 s: segment 3 <what> <value>" with the value in 3 significant digits.
+std::string describe(double t_s, const char* part, int index, const char* what, double value) {
   char buf[160];
-  std::snprintf(buf, sizeof buf, fmt, a, b, c);
+  std::snprintf(buf, sizeof buf, "t = %.2f s: %s %d %s %.3g", t_s, part, index, what, value);
   return buf;
 }
 
@@ -37,25 +38,20 @@ std::optional<std::string> instability(const SnakeBody& body, const PhysicsDef& 
     const Eigen::Vector3d pos(x[0], x[1], x[2]);
     const Eigen::Vector3d vel(v[0], v[1], v[2]);
     const Eigen::Vector3d ang(w[0], w[1], w[2]);
-    const double seg = static_cast<double>(i);
     if (!pos.allFinite() || !vel.allFinite() || !ang.allFinite())
-      return format("t = %.2f s: segment %.0f has a non-finite state%.0s", t_s, seg, 0.0);
+      return describe(t_s, "segment", i, "has a non-finite state, e.g. x =", pos.x());
     if (vel.norm() > p.max_speed_m_s)
-      return format("t = %.2f s: segment %.0f moves at %.3g m/s", t_s, seg, vel.norm());
+      return describe(t_s, "segment", i, "moves at (m/s)", vel.norm());
     if (ang.norm() > p.max_angular_speed_rad_s)
-      return format("t = %.2f s: segment %.0f spins at %.3g rad/s", t_s, seg, ang.norm());
-    if (pos.z() < p.min_height_m)
-      return format("t = %.2f s: segment %.0f sank to z = %.3g m", t_s, seg, pos.z());
+      return describe(t_s, "segment", i, "spins at (rad/s)", ang.norm());
+    if (pos.z() < p.min_height_m) return describe(t_s, "segment", i, "sank to z (m) =", pos.z());
     if (std::abs(pos.x()) > p.max_extent_m || std::abs(pos.y()) > p.max_extent_m ||
         pos.z() > p.max_extent_m)
-      return format("t = %.2f s: segment %.0f left the world (distance %.3g m)", t_s, seg,
-                    pos.norm());
+      return describe(t_s, "segment", i, "left the world at distance (m)", pos.norm());
   }
   for (int j = 0; j < kJointCount; ++j) {
     const double gap = body.joint_gap(j);
-    if (!(gap <= p.max_joint_gap_m))
-      return format("t = %.2f s: joint %.0f pulled apart by %.3g m", t_s, static_cast<double>(j),
-                    gap);
+    if (!(gap <= p.max_joint_gap_m)) return describe(t_s, "joint", j, "pulled apart by (m)", gap);
   }
   return std::nullopt;
 }

@@ -3,11 +3,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cinttypes>
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "common/genome_xml.hpp"
 #include "ode_fixture.hpp"
@@ -38,14 +40,30 @@ ProcessRun run_snakebot(const std::string& args) {
 
 const std::string kSidewinder = SNAKEBOT_SOURCE_DIR "/configs/genomes/sidewinder.xml";
 
+// Unique per process: other checkouts may run the same tests on this machine at the same time.
 std::string temp_path(const std::string& name) {
-  return ::testing::TempDir() + "/" + name;
+  return ::testing::TempDir() + "/snakebot-eval-" + std::to_string(getpid()) + "-" + name;
 }
 
-class EvalCommandTest : public testing::OdeTest {};
+// Removes the test's temporary files when it ends.
+class EvalCommandTest : public testing::OdeTest {
+ protected:
+  std::string temp(const std::string& name) {
+    files_.push_back(temp_path(name));
+    return files_.back();
+  }
+  void TearDown() override {
+    for (const std::string& f : files_)
+      std::remove(f.c_str());
+    testing::OdeTest::TearDown();
+  }
+
+ private:
+  std::vector<std::string> files_;
+};
 
 TEST_F(EvalCommandTest, AnotherProcessGivesTheSameBitsAsThisOne) {
-  const std::string config = temp_path("short.toml");
+  const std::string config = temp("short.toml");
   std::ofstream(config) << "[physics]\ntrial_duration_s = 2.0\n";
   const ProcessRun r =
       run_snakebot("eval " + kSidewinder +
@@ -72,9 +90,9 @@ TEST_F(EvalCommandTest, AnotherProcessGivesTheSameBitsAsThisOne) {
 }
 
 TEST_F(EvalCommandTest, WritesTheTrajectory) {
-  const std::string config = temp_path("tiny.toml");
+  const std::string config = temp("tiny.toml");
   std::ofstream(config) << "[physics]\ntrial_duration_s = 0.2\n";
-  const std::string csv = temp_path("traj.csv");
+  const std::string csv = temp("traj.csv");
   const ProcessRun r =
       run_snakebot("eval " + kSidewinder + " --trajectory " + csv + " --config " + config);
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -87,7 +105,7 @@ TEST_F(EvalCommandTest, WritesTheTrajectory) {
 }
 
 TEST_F(EvalCommandTest, AMalformedGenomeNamesFileAndLineAndExitsWith2) {
-  const std::string bad = temp_path("bad.xml");
+  const std::string bad = temp("bad.xml");
   std::ofstream(bad) << "<?xml version=\"1.0\"?>\n<genome version=\"1\">\n  <lrf orientation=\"1\" "
                         "range=\"2\" threshold=\"3\"/>\n  <horizontal><sin/></horizontal>\n"
                         "  <vertical><const value=\"0\"/></vertical>\n</genome>\n";
@@ -99,7 +117,7 @@ TEST_F(EvalCommandTest, AMalformedGenomeNamesFileAndLineAndExitsWith2) {
 TEST_F(EvalCommandTest, BadOptionsAndConfigsExitWith2) {
   EXPECT_EQ(run_snakebot("eval " + kSidewinder + " --scene maze").exit_code, 2);
   EXPECT_EQ(run_snakebot("eval " + kSidewinder + " --trials 0").exit_code, 2);
-  const std::string config = temp_path("typo.toml");
+  const std::string config = temp("typo.toml");
   std::ofstream(config) << "[physics]\nservo_gain = 3\n";
   const ProcessRun r = run_snakebot("eval " + kSidewinder + " --config " + config);
   EXPECT_EQ(r.exit_code, 2);
