@@ -12,7 +12,7 @@ LrfArray::LrfArray(const LrfParams& params, const PhysicsDef& physics)
       direction_local_(std::cos(params.orientation_rad), std::sin(params.orientation_rad), 0.0),
       space_((ensure_ode_initialised(), dSimpleSpaceCreate(nullptr))) {
   for (auto& r : rays_) {
-    r = dCreateRay(space_.get(), range_m_);
+    r = dCreateRay(space_.get(), radius_m_ + range_m_);
     // The nearest hit, not the first one found.
     dGeomRaySetClosestHit(r, 1);
     dGeomRaySetFirstContact(r, 0);
@@ -40,19 +40,22 @@ int LrfArray::read(const SnakeBody& body, dSpaceID targets, SegmentValues& readi
   for (int i = 0; i < kSegmentCount; ++i) {
     readings[i] = 0.0;
     if (!active(body, i)) continue;
-    // The ray's direction follows the segment's rotation; it starts on the sphere's surface.
+    // The ray's direction follows the segment's rotation. It is cast from the sphere's centre (so
+    // that an object touching the sphere is seen at distance 0) and distances are measured from
+    // the surface.
     const dReal* r = dBodyGetRotation(body.segment(i));
     const Eigen::Vector3d& d = direction_local_;
     const Eigen::Vector3d dir(r[0] * d.x() + r[1] * d.y() + r[2] * d.z(),
                               r[4] * d.x() + r[5] * d.y() + r[6] * d.z(),
                               r[8] * d.x() + r[9] * d.y() + r[10] * d.z());
-    const Eigen::Vector3d start = body.position(i) + radius_m_ * dir;
+    const Eigen::Vector3d start = body.position(i);
     dGeomID ray = rays_[static_cast<std::size_t>(i)];
     dGeomRaySet(ray, start.x(), start.y(), start.z(), dir.x(), dir.y(), dir.z());
-    nearest_m_ = range_m_ + 1.0;
+    nearest_m_ = radius_m_ + range_m_ + 1.0;
     dSpaceCollide2(ray, reinterpret_cast<dGeomID>(targets), this, &LrfArray::ray_callback);
-    if (nearest_m_ <= range_m_) {
-      readings[i] = 1.0 - nearest_m_ / range_m_;
+    const double hit_m = std::max(0.0, nearest_m_ - radius_m_);
+    if (hit_m <= range_m_) {
+      readings[i] = 1.0 - hit_m / range_m_;
       ++hits;
     }
   }

@@ -1,9 +1,9 @@
 // The laser range finders: one ray per segment, rigidly attached to it, all with the genome's
 // orientation, range and activation threshold.
 //
-// Ray: starts on the sphere's surface and points, in the segment's own frame, at angle
-// `orientation` from the joint's horizontal axis (perpendicular to the body, toward +x at rest)
-// toward the head (+y at rest); its length is the range.
+// Ray: points, in the segment's own frame, at angle `orientation` from the joint's horizontal
+// axis (perpendicular to the body, toward +x at rest) toward the head (+y at rest); distances are
+// measured from the sphere's surface, up to the range (an object touching the sphere is at 0).
 // Reading: 1 - d / range for the nearest hit at distance d <= range (1 at contact, -> 0 at the
 // range's end), 0 when nothing is in range. Rays see walls, the closed end, tall boxes and rough
 // terrain; they do not see the floor, the lid or the snake's own body.

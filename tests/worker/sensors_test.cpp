@@ -65,6 +65,13 @@ TEST_F(SensorTest, ReadingGrowsAsTheHitComesCloser) {
   EXPECT_NEAR(readings_[0], 1.0 - 0.2 / 2.0, 1e-9);
 }
 
+TEST_F(SensorTest, AnObjectTouchingTheSphereReadsOne) {
+  build(0.0);
+  LrfArray lrf(decode(chromosome(128, 255, 0)), def_.physics);
+  EXPECT_EQ(lrf.read(body_, world_.static_space(), readings_), 15);
+  EXPECT_NEAR(readings_[7], 1.0, 1e-9);
+}
+
 TEST_F(SensorTest, RespectsTheActivationThreshold) {
   build(0.5);
   // Threshold allele 255 = +pi/4: no joint is bent that far, so every sensor is off and reads 0.
