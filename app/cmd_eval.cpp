@@ -95,9 +95,12 @@ void print_json(const EvalOptions& o, const SceneSpec& scene, const std::vector<
 
 void print_text(const EvalOptions& o, const SceneSpec& scene, const std::vector<TrialResult>& rs,
                 const std::vector<std::uint64_t>& seeds) {
-  std::printf("%s on the %s (%s terrain, map seed %" PRIu64 ")\n", o.genome_path.c_str(),
-              std::string(name(scene.kind)).c_str(), std::string(name(scene.terrain)).c_str(),
-              scene.map_seed);
+  // The plain has no terrain: --rough and --map-seed only shape the corridor.
+  if (scene.kind == SceneKind::Plain)
+    std::printf("%s on the plain\n", o.genome_path.c_str());
+  else
+    std::printf("%s in the corridor (%s terrain, map seed %" PRIu64 ")\n", o.genome_path.c_str(),
+                std::string(name(scene.terrain)).c_str(), scene.map_seed);
   for (std::size_t i = 0; i < rs.size(); ++i) {
     const TrialResult& r = rs[i];
     std::printf("trial seed %" PRIu64
