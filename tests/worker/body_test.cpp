@@ -101,12 +101,20 @@ TEST_F(BodyTest, JointLimitsHoldUnderALargeGenomeOutput) {
 TEST_F(BodyTest, ServoFollowsAStep) {
   SnakeBody body(world_, def_.physics, stretched_pose(def_.physics, 0.1));
   JointTargets desired;
-  desired.horizontal[7] = 0.3;
-  desired.vertical[3] = -0.2;
+  // A horizontal step near the tail (turning two segments against the floor's friction) and a
+  // vertical one near the head. In the middle of the body the 2 N m motors are close to what
+  // friction resists, and a lone vertical bend is fought by contacts at both ends: there the
+  // angle jitters by about 0.03 rad (measured over trial seeds), hence the wider tolerance.
+  desired.horizontal[12] = 0.3;
+  desired.vertical[1] = -0.2;
+  // One sub-step: under way, at most 15 rad/s x 6.67 ms = 0.1 rad.
+  run(body, desired, def_.physics.substep_s());
+  EXPECT_GT(body.horizontal_angle(12), 0.02);
+  EXPECT_LT(body.horizontal_angle(12), 0.11);
   run(body, desired, 0.5);
-  EXPECT_NEAR(body.horizontal_angle(7), 0.3, 0.02);
-  EXPECT_NEAR(body.vertical_angle(3), -0.2, 0.02);
-  EXPECT_NEAR(body.horizontal_angle(2), 0.0, 0.02);
+  EXPECT_NEAR(body.horizontal_angle(12), 0.3, 0.01);
+  EXPECT_NEAR(body.vertical_angle(1), -0.2, 0.05);
+  EXPECT_NEAR(body.horizontal_angle(2), 0.0, 0.01);
 }
 
 TEST_F(BodyTest, PoseHashChangesWithThePose) {

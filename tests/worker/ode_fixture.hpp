@@ -24,6 +24,9 @@ class OdeTest : public ::testing::Test {
     dSetErrorHandler(&OdeTest::on_fatal);
     dSetDebugHandler(&OdeTest::on_fatal);
     dSetMessageHandler(&OdeTest::on_message);
+    // QuickStep draws on ODE's global generator: every test starts from the same state, so that
+    // it does not depend on which tests ran before it in the process.
+    dRandSetSeed(0);
   }
   void TearDown() override {
     dSetErrorHandler(saved_error_);
