@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cinttypes>
 #include <cstdio>
 #include <fstream>
@@ -85,7 +86,13 @@ TEST_F(EvalCommandTest, AnotherProcessGivesTheSameBitsAsThisOne) {
     std::snprintf(seed_text, sizeof seed_text, "\"trial_seed\": %" PRIu64, seed);
     EXPECT_THAT(r.output, HasSubstr(seed_text));
   }
-  EXPECT_THAT(r.output, HasSubstr("\"fitness_mean\": "));
+  // The summary is the mean and minimum of exactly these trials' fitness.
+  const double f9 = runner.run(g, TrialSpec{scene, 9}).fitness;
+  const double f10 = runner.run(g, TrialSpec{scene, 10}).fitness;
+  char summary[120];
+  std::snprintf(summary, sizeof summary, "\"fitness_mean\": %.17g, \"fitness_min\": %.17g",
+                (f9 + f10) / 2.0, std::min(f9, f10));
+  EXPECT_THAT(r.output, HasSubstr(summary));
   EXPECT_THAT(r.output, HasSubstr("\"fitness_sd\": "));
 }
 
