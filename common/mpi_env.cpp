@@ -3,6 +3,7 @@
 #include <mpi.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <thread>
 
 namespace snakebot {
@@ -33,6 +34,11 @@ std::string MpiEnvironment::library_version() {
   return comma == std::string::npos ? s : s.substr(0, comma);
 }
 
+void abort_all_ranks(int code) {
+  MPI_Abort(MPI_COMM_WORLD, code);
+  std::_Exit(code);
+}
+
 bool send_bytes(int dest, int tag, const std::string& bytes) {
   return MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_CHAR, dest, tag,
                   MPI_COMM_WORLD) == MPI_SUCCESS;
@@ -57,8 +63,8 @@ std::optional<Message> receive_polling(int poll_interval_us, long timeout_ms) {
         return std::nullopt;
       return m;
     }
-    if (timeout_ms >= 0 &&
-        std::chrono::steady_clock::now() - start > std::chrono::milliseconds(timeout_ms))
+    if (timeout_ms >= 0 && std::chrono::steady_clock::now() - start >
+                               std::chrono::milliseconds(timeout_ms))
       return std::nullopt;
     std::this_thread::sleep_for(std::chrono::microseconds(poll_interval_us));
   }

@@ -1,0 +1,94 @@
+// snakebot evolve: one evolution run, started or resumed. Every rank runs this command: rank 0
+// is the master; ranks 1.. are workers that serve trials until the master says stop. With one
+// rank the master evaluates in-process.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "app/cluster.hpp"
+#include "app/commands.hpp"
+#include "common/errors.hpp"
+#include "common/mpi_env.hpp"
+#include "common/stop_signal.hpp"
+#include "master/evolution.hpp"
+#include "master/run_config.hpp"
+
+namespace snakebot::app {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct EvolveArgs {
+  std::string config;
+  std::string out;
+  std::string resume;
+  std::string seed;
+  std::string seed_pool;
+  std::vector<std::string> sets;
+  bool fallback_previous = false;
+};
+
+// The effective config of this invocation: FILE (or, when resuming without --config, the run
+// folder's config.toml) with the overrides applied.
+RunConfig effective_config(const EvolveArgs& a) {
+  std::vector<std::string> sets = a.sets;
+  if (!a.seed_pool.empty()) sets.push_back("run.seed_pool=\"" + a.seed_pool + "\"");
+  const std::string path =
+      !a.config.empty() ? a.config : (fs::path(a.resume) / "config.toml").string();
+  return load_run_config(path, sets, a.seed);
+}
+
+int run_master(const EvolveArgs& a, const RunConfig& config, JobRunner& runner) {
+  if (!a.resume.empty())
+    continue_run(config, a.resume, runner,
+                 a.fallback_previous ? CheckpointFallback::Previous : CheckpointFallback::Never);
+  else
+    start_run(config, a.out, runner);
+  return 0;
+}
+
+int run_evolve(const EvolveArgs& a) {
+  MpiEnvironment mpi(nullptr, nullptr);
+  // Every rank handles the stop signals: workers keep serving until the master's Stop.
+  install_stop_handlers();
+  const bool master = mpi.rank() == 0;
+  RunConfig config;
+  try {
+    config = effective_config(a);
+  } catch (const InputError&) {
+    // Every rank reads the same config and fails alike; only the master says so.
+    if (master) throw;
+    return static_cast<int>(ExitCode::BadInput);
+  }
+  return run_cluster(mpi, config, [&](JobRunner& runner) { return run_master(a, config, runner); });
+}
+
+}  // namespace
+
+void add_evolve_command(CLI::App& app, CommandRun& run) {
+  auto args = std::make_shared<EvolveArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "evolve", "Run one evolution (start with --config/--out, or continue with --resume)");
+  cmd->add_option("--config", args->config, "Run configuration (TOML), e.g. configs/gt.toml");
+  cmd->add_option("--out", args->out, "Run folder to create");
+  cmd->add_option("--resume", args->resume, "Run folder to continue from its checkpoint");
+  cmd->add_option("--seed", args->seed, "Run seed (overrides run.seed)");
+  cmd->add_option("--seed-pool", args->seed_pool,
+                  "Pool file (<genomes> XML) to seed stage 2 from, skipping stage 1");
+  cmd->add_option("--set", args->sets, "Override a config key, e.g. --set gp.population_size=50")
+      ->take_all();
+  cmd->add_flag("--fallback-previous", args->fallback_previous,
+                "With --resume: use checkpoint.prev.xml if checkpoint.xml is corrupt");
+  cmd->callback([args, cmd, &run] {
+    if (args->resume.empty() && (args->config.empty() || args->out.empty()))
+      throw CLI::ValidationError("evolve", "needs --config FILE --out DIR, or --resume DIR");
+    if (!args->resume.empty() && !args->out.empty())
+      throw CLI::ValidationError("evolve",
+                                 "--resume continues a run in its own folder; drop --out");
+    (void)cmd;
+    run = [args] { return run_evolve(*args); };
+  });
+}
+
+}  // namespace snakebot::app
