@@ -208,15 +208,12 @@ void write_checkpoint(const std::string& dir, const CheckpointState& s) {
   const fs::path current = fs::path(dir) / kCheckpointFile;
   const fs::path previous = fs::path(dir) / kPreviousCheckpointFile;
   const std::string text = checkpoint_to_text(s);
-  // Keep the current checkpoint as the previous one: a hard link renamed over the old previous,
-  // so checkpoint.xml itself never disappears.
+  // Keep the current checkpoint as the previous one: a copy (never a hard link, so that damage
+  // to one file cannot reach the other) renamed over the old previous one.
   if (fs::exists(current)) {
-    const fs::path link = fs::path(dir) / "checkpoint.prev.xml.tmp";
-    std::error_code ec;
-    fs::remove(link, ec);
-    fs::create_hard_link(current, link, ec);
-    if (ec) fs::copy_file(current, link, fs::copy_options::overwrite_existing);
-    fs::rename(link, previous);
+    const fs::path copy = fs::path(dir) / "checkpoint.prev.xml.tmp";
+    fs::copy_file(current, copy, fs::copy_options::overwrite_existing);
+    fs::rename(copy, previous);
   }
   write_file_atomically(current.string(), text);
 }

@@ -56,8 +56,8 @@ std::string checkpoint_to_text(const CheckpointState& s);
 // values are InputErrors naming the file (and line where there is one).
 CheckpointState checkpoint_from_text(const std::string& text, const std::string& source);
 
-// Writes DIR/checkpoint.xml atomically (temporary file, flush, fsync, rename), first making the
-// current one DIR/checkpoint.prev.xml. At every moment checkpoint.xml is complete.
+// Writes DIR/checkpoint.xml atomically (temporary file, flush, fsync, rename), first copying the
+// current one to DIR/checkpoint.prev.xml. At every moment checkpoint.xml is complete.
 void write_checkpoint(const std::string& dir, const CheckpointState& s);
 // Reads a checkpoint file.
 CheckpointState read_checkpoint(const std::string& path);

@@ -115,6 +115,7 @@ class Engine {
   }
 
   EvolveOutcome resume() {
+    checkpointed_ = {s_.stage, s_.generation};
     log_->info("resuming run {} at stage {}, generation {} ({} job slot(s))", dir_, s_.stage,
                s_.generation, runner_.parallelism());
     // Rows written after the checkpoint (if the run was killed between the two) are dropped.
@@ -156,8 +157,8 @@ class Engine {
     const Approach approach = s_.stage == 1 ? Approach::Canonical : config_.approach;
     s_.population =
         initial_population(approach, s_.pool, config_.gp, sensing(), config_.seed, s_.stage);
-    log_->info("stage {}: {} on the {}, up to {} generations", s_.stage,
-               s_.stage == 1 ? "sensorless" : "with sensors", s_.stage == 1 ? "plain" : "corridor",
+    log_->info("stage {}: {}, up to {} generations", s_.stage,
+               s_.stage == 1 ? "sensorless on the plain" : "with sensors in the corridor",
                stage_cap());
   }
 
@@ -328,6 +329,7 @@ class Engine {
                  config_.rough_threshold, s_.generation + 1);
     }
     write_checkpoint(dir_, s_);
+    checkpointed_ = {s_.stage, s_.generation};
     write_summary(dir_, summary("running"));
   }
 
@@ -375,7 +377,10 @@ class Engine {
   }
 
   EvolveOutcome stopped() {
-    write_summary(dir_, summary("stopped"));
+    RunSummary stop = summary("stopped");
+    stop.stage = checkpointed_.first;
+    stop.generation = checkpointed_.second;
+    write_summary(dir_, stop);
     if (!fs::exists(fs::path(dir_) / kCheckpointFile)) {
       log_->info(
           "stopped by signal {} before the first generation was complete: nothing to resume; "
@@ -396,6 +401,7 @@ class Engine {
   std::string dir_;
   JobRunner& runner_;
   CheckpointState s_;
+  std::pair<std::uint32_t, std::uint32_t> checkpointed_;  // (stage, generation) on disk
   std::map<CacheKey, CacheValue> cache_;
   std::shared_ptr<spdlog::logger> log_;
   Clock::time_point session_start_;

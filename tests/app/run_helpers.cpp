@@ -93,7 +93,9 @@ int stats_rows(const std::string& run_dir) {
 }
 
 std::string scratch_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("snakebot_test_" + name);
+  // The process id keeps concurrent test runs (two build folders, CTest -j) apart.
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("snakebot_test_" + std::to_string(getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

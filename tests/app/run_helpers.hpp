@@ -31,7 +31,7 @@ std::string read_file(const std::string& path);
 std::string stats_without_wall(const std::string& run_dir);
 // Number of data rows in stats.csv (0 if absent).
 int stats_rows(const std::string& run_dir);
-// A fresh scratch folder under the temporary directory.
+// A fresh scratch folder under the temporary directory, unique to this process.
 std::string scratch_dir(const std::string& name);
 
 }  // namespace snakebot::testing
