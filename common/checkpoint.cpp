@@ -24,12 +24,6 @@ constexpr std::string_view kDigestMark = "<!-- snakebot-checkpoint-digest ";
 // grammar, not the run's limits (which the checkpoint's own config holds).
 const GenomeRules kCheckpointRules{Sensing::On, TreeLimits{1 << 20, std::size_t{1} << 30}};
 
-std::string real_text(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 template <class T>
 T parse_number(std::string_view text, const std::string& what, const std::string& source) {
   T v{};
@@ -44,7 +38,7 @@ void append_genomes(pugi::xml_node parent, const std::vector<Genome>& genomes,
                     const std::vector<double>& fitness) {
   for (std::size_t i = 0; i < genomes.size(); ++i) {
     append_genome(parent, genomes[i]);
-    parent.last_child().append_attribute("fitness").set_value(real_text(fitness[i]).c_str());
+    parent.last_child().append_attribute("fitness").set_value(format_double(fitness[i]).c_str());
   }
 }
 
@@ -81,8 +75,8 @@ std::string checkpoint_to_text(const CheckpointState& s) {
   state.append_attribute("evaluations") = std::to_string(s.evaluations).c_str();
   state.append_attribute("simulations") = std::to_string(s.simulations).c_str();
   state.append_attribute("operator_give_ups") = std::to_string(s.operator_give_ups).c_str();
-  state.append_attribute("wall_seconds") = real_text(s.wall_seconds).c_str();
-  state.append_attribute("best_fitness") = real_text(s.best_fitness).c_str();
+  state.append_attribute("wall_seconds") = format_double(s.wall_seconds).c_str();
+  state.append_attribute("best_fitness") = format_double(s.best_fitness).c_str();
   root.append_child("config").append_child(pugi::node_cdata).set_value(s.config_text.c_str());
   append_genomes(root.append_child("population"), s.population, s.fitness);
   append_genomes(root.append_child("pool"), s.pool, s.pool_fitness);
@@ -94,7 +88,7 @@ std::string checkpoint_to_text(const CheckpointState& s) {
     cache += to_hex(e.genome) + ' ' + std::string(name(e.scene.kind)) + ' ' +
              std::string(name(e.scene.terrain)) + ' ' + std::to_string(e.scene.map_seed) + ' ' +
              std::to_string(e.trial_seed) + ' ' + std::string(name(e.status)) + ' ' +
-             real_text(e.fitness) + '\n';
+             format_double(e.fitness) + '\n';
   }
   root.append_child("cache").append_child(pugi::node_cdata).set_value(cache.c_str());
   std::ostringstream os;

@@ -4,16 +4,11 @@
 #include <map>
 
 #include "common/errors.hpp"
+#include "common/genome_xml.hpp"
 
 namespace snakebot {
 
 namespace {
-
-std::string real_text(double v) {
-  char buf[64];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 // The header line split into its key=value fields; the first word names the message kind.
 struct Header {
@@ -102,13 +97,13 @@ TrialRequest decode_request(std::string_view payload, const std::string& source)
 std::string encode_result(const TrialResult& r) {
   std::string out = "result status=";
   out += name(r.status);
-  out += " fitness=" + real_text(r.fitness);
-  out += " progress=" + real_text(r.progress_m);
-  out += " distance=" + real_text(r.distance_m);
-  out += " peak=" + real_text(r.peak_progress_m);
+  out += " fitness=" + format_double(r.fitness);
+  out += " progress=" + format_double(r.progress_m);
+  out += " distance=" + format_double(r.distance_m);
+  out += " peak=" + format_double(r.peak_progress_m);
   out += " activations=" + std::to_string(r.sensor_activations);
   out += " steps=" + std::to_string(r.control_steps);
-  out += " simulated=" + real_text(r.simulated_s);
+  out += " simulated=" + format_double(r.simulated_s);
   out += " hash=" + std::to_string(r.pose_hash);
   out += '\n';
   out += r.message;

@@ -47,12 +47,6 @@ double cpu_seconds() {
          1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
 }
 
-std::string real_text(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 std::string duration_text(double s) {
   if (!std::isfinite(s) || s < 0) return "?";
   char buf[32];
@@ -297,10 +291,10 @@ class Engine {
     char row[512];
     std::snprintf(row, sizeof row, "%u,%u,%llu,%llu,%s,%s,%s,%s,%s,%d,%.3f\n", s_.stage,
                   s_.generation, static_cast<unsigned long long>(s_.evaluations),
-                  static_cast<unsigned long long>(s_.simulations), real_text(g.best).c_str(),
-                  real_text(g.mean).c_str(), real_text(g.median).c_str(), real_text(g.std).c_str(),
-                  real_text(g.mean_tree_size).c_str(), s_.terrain == Terrain::Rough ? 1 : 0,
-                  s_.wall_seconds);
+                  static_cast<unsigned long long>(s_.simulations), format_double(g.best).c_str(),
+                  format_double(g.mean).c_str(), format_double(g.median).c_str(),
+                  format_double(g.std).c_str(), format_double(g.mean_tree_size).c_str(),
+                  s_.terrain == Terrain::Rough ? 1 : 0, s_.wall_seconds);
     s_.stats_rows += row;
     write_stats(dir_, s_.stats_rows);
 

@@ -1,0 +1,23 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome version="1">
+  <lrf orientation="164" range="183" threshold="99" />
+  <horizontal>
+    <cos>
+      <sub>
+        <segment_id />
+        <time />
+      </sub>
+    </cos>
+  </horizontal>
+  <vertical>
+    <sin>
+      <add>
+        <pi />
+        <add>
+          <pi />
+          <lrf />
+        </add>
+      </add>
+    </sin>
+  </vertical>
+</genome>
