@@ -1,4 +1,5 @@
 #include "common/config_reader.hpp"
+#include "support/input_error.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -10,14 +11,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::input_error_of;
 
 TEST(ConfigReader, ReadsTypedValuesAndFillsDefaults) {
   const toml::table t = parse_toml_text("a = 1.5\nb = 3\n[gp]\nname = \"gt\"\n", "x.toml");
@@ -36,7 +30,7 @@ TEST(ConfigReader, ReadsTypedValuesAndFillsDefaults) {
 TEST(ConfigReader, OutOfRangeNamesFileLineAndKey) {
   const toml::table t = parse_toml_text("\n\nrate = 7.0\n", "cfg.toml");
   TableReader r(t, "cfg.toml");
-  const std::string e = error_of([&] { r.real("rate", 0, 0, 1); });
+  const std::string e = input_error_of([&] { r.real("rate", 0, 0, 1); });
   EXPECT_THAT(e, HasSubstr("cfg.toml:3"));
   EXPECT_THAT(e, HasSubstr("\"rate\""));
   EXPECT_THAT(e, HasSubstr("out of range"));
@@ -45,7 +39,7 @@ TEST(ConfigReader, OutOfRangeNamesFileLineAndKey) {
 TEST(ConfigReader, WrongTypeIsAnError) {
   const toml::table t = parse_toml_text("n = \"ten\"\n", "cfg.toml");
   TableReader r(t, "cfg.toml");
-  EXPECT_THAT(error_of([&] { r.integer("n", 0, 0, 100); }), HasSubstr("must be an integer"));
+  EXPECT_THAT(input_error_of([&] { r.integer("n", 0, 0, 100); }), HasSubstr("must be an integer"));
 }
 
 TEST(ConfigReader, UnknownKeysAreReportedWithTheirLine) {
@@ -53,13 +47,13 @@ TEST(ConfigReader, UnknownKeysAreReportedWithTheirLine) {
   TableReader r(t, "cfg.toml");
   TableReader gp = r.sub("gp");
   gp.integer("size", 0, 0, 10);
-  const std::string e = error_of([&] { gp.finish(); });
+  const std::string e = input_error_of([&] { gp.finish(); });
   EXPECT_THAT(e, HasSubstr("cfg.toml:3"));
   EXPECT_THAT(e, HasSubstr("gp.typo"));
 }
 
 TEST(ConfigReader, SyntaxErrorNamesTheLine) {
-  const std::string e = error_of([] { parse_toml_text("a = 1\nb = = 2\n", "bad.toml"); });
+  const std::string e = input_error_of([] { parse_toml_text("a = 1\nb = = 2\n", "bad.toml"); });
   EXPECT_THAT(e, HasSubstr("bad.toml:2"));
 }
 
@@ -67,8 +61,9 @@ TEST(ConfigReader, ChoiceAcceptsOnlyItsNames) {
   enum class Mode { Plain, Corridor };
   const toml::table t = parse_toml_text("scene = \"tunnel\"\n", "c.toml");
   TableReader r(t, "c.toml");
-  const std::string e = error_of(
-      [&] { r.choice("scene", Mode::Plain, {{"plain", Mode::Plain}, {"corridor", Mode::Corridor}}); });
+  const std::string e = input_error_of([&] {
+    r.choice("scene", Mode::Plain, {{"plain", Mode::Plain}, {"corridor", Mode::Corridor}});
+  });
   EXPECT_THAT(e, HasSubstr("must be one of plain, corridor"));
 }
 

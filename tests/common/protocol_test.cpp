@@ -1,4 +1,5 @@
 #include "common/protocol.hpp"
+#include "support/input_error.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -14,14 +15,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::input_error_of;
 
 TEST(Protocol, RequestRoundTrip) {
   TrialRequest r;
@@ -49,27 +43,27 @@ TEST(Protocol, ResultRoundTripIsBitExact) {
 }
 
 TEST(Protocol, MalformedMessagesNameTheProblem) {
-  EXPECT_THAT(error_of([] { decode_request("", "msg"); }), HasSubstr("empty trial message"));
-  EXPECT_THAT(error_of([] { decode_request("result status=ok\n", "msg"); }),
+  EXPECT_THAT(input_error_of([] { decode_request("", "msg"); }), HasSubstr("empty trial message"));
+  EXPECT_THAT(input_error_of([] { decode_request("result status=ok\n", "msg"); }),
               HasSubstr("expected a \"trial\" message"));
-  EXPECT_THAT(error_of([] {
+  EXPECT_THAT(input_error_of([] {
                 decode_request("trial scene=moon terrain=smooth map_seed=1 trial_seed=2\n<g/>",
                                "msg");
               }),
               HasSubstr("unknown scene \"moon\""));
-  EXPECT_THAT(
-      error_of([] { decode_request("trial scene=plain terrain=smooth map_seed=1\n<g/>", "m"); }),
-      HasSubstr("\"trial_seed\" is missing"));
-  EXPECT_THAT(error_of([] {
+  EXPECT_THAT(input_error_of(
+                  [] { decode_request("trial scene=plain terrain=smooth map_seed=1\n<g/>", "m"); }),
+              HasSubstr("\"trial_seed\" is missing"));
+  EXPECT_THAT(input_error_of([] {
                 decode_request("trial scene=plain terrain=smooth map_seed=x1 trial_seed=2\n<g/>",
                                "m");
               }),
               HasSubstr("not a number"));
-  EXPECT_THAT(error_of([] {
+  EXPECT_THAT(input_error_of([] {
                 decode_request("trial scene=plain terrain=smooth map_seed=1 trial_seed=2\n", "m");
               }),
               HasSubstr("without a genome"));
-  EXPECT_THAT(error_of([] { decode_result("result status=ok fitness=1\n", "reply"); }),
+  EXPECT_THAT(input_error_of([] { decode_result("result status=ok fitness=1\n", "reply"); }),
               HasSubstr("reply: field \"progress\" is missing"));
 }
 
@@ -79,7 +73,7 @@ TEST(Envelope, RoundTripAndMalformed) {
   EXPECT_EQ(e.id, 42u);
   EXPECT_EQ(e.payload, "payload\nwith lines");
   const std::string bad = "4x2\nbody";
-  EXPECT_THAT(error_of([&] { open(std::vector<char>(bad.begin(), bad.end()), "rank 3"); }),
+  EXPECT_THAT(input_error_of([&] { open(std::vector<char>(bad.begin(), bad.end()), "rank 3"); }),
               HasSubstr("rank 3: malformed message: bad job id"));
   EXPECT_THROW(open(std::vector<char>{}, "m"), InputError);
 }

@@ -1,4 +1,5 @@
 #include "common/sim_def.hpp"
+#include "support/input_error.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -12,14 +13,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::input_error_of;
 
 SimDef read_text(const std::string& text) {
   const toml::table t = parse_toml_text(text, "sim.toml");
@@ -66,17 +60,17 @@ TEST(SimDef, ReadsOverridesAndLeavesOtherTablesAlone) {
 }
 
 TEST(SimDef, BadValuesNameFileLineAndKey) {
-  std::string e = error_of([] { read_text("[physics]\n\nservo_gain_per_s = -1\n"); });
+  std::string e = input_error_of([] { read_text("[physics]\n\nservo_gain_per_s = -1\n"); });
   EXPECT_THAT(e, HasSubstr("sim.toml:3"));
   EXPECT_THAT(e, HasSubstr("physics.servo_gain_per_s"));
-  e = error_of([] { read_text("[scene]\nwal_height_m = 1\n"); });
+  e = input_error_of([] { read_text("[scene]\nwal_height_m = 1\n"); });
   EXPECT_THAT(e, HasSubstr("sim.toml:2"));
   EXPECT_THAT(e, HasSubstr("unknown key \"scene.wal_height_m\""));
-  e = error_of([] { read_text("[scene]\nlid = \"ajar\"\n"); });
+  e = input_error_of([] { read_text("[scene]\nlid = \"ajar\"\n"); });
   EXPECT_THAT(e, HasSubstr("scene.lid"));
-  e = error_of([] { read_text("[scene]\ngroup1_start_way = 0.6\ngroup1_end_way = 0.5\n"); });
+  e = input_error_of([] { read_text("[scene]\ngroup1_start_way = 0.6\ngroup1_end_way = 0.5\n"); });
   EXPECT_THAT(e, HasSubstr("group1_end_way"));
-  e = error_of([] { read_text("[controller]\ntime_rad_per_s = \"fast\"\n"); });
+  e = input_error_of([] { read_text("[controller]\ntime_rad_per_s = \"fast\"\n"); });
   EXPECT_THAT(e, HasSubstr("controller.time_rad_per_s"));
 }
 

@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome version="1">
-  <lrf orientation="186" range="58" threshold="66" />
+  <lrf orientation="186" range="66" threshold="3" />
   <horizontal>
     <add>
       <mul>
@@ -19,10 +19,12 @@
             </cos>
           </sin>
           <sin>
-            <add>
-              <time />
-              <time />
-            </add>
+            <cos>
+              <add>
+                <time />
+                <segment_id />
+              </add>
+            </cos>
           </sin>
         </sub>
       </mul>
@@ -45,81 +47,33 @@
           </cos>
         </div>
         <sub>
+          <sub>
+            <lrf />
+            <segment_id />
+          </sub>
           <cos>
-            <sub>
-              <lrf />
-              <segment_id />
-            </sub>
-          </cos>
-          <cos>
-            <sin>
-              <time />
-            </sin>
+            <cos>
+              <sin>
+                <mul>
+                  <pi />
+                  <time />
+                </mul>
+              </sin>
+            </cos>
           </cos>
         </sub>
       </div>
     </add>
   </horizontal>
   <vertical>
-    <div>
-      <sub>
-        <sin>
-          <sub>
-            <sub>
-              <pi />
-              <time />
-            </sub>
-            <sin>
-              <time />
-            </sin>
-          </sub>
-        </sin>
-        <add>
-          <add>
-            <sub>
-              <segment_id />
-              <pi />
-            </sub>
-            <add>
-              <time />
-              <const value="1.5485296928239591" />
-            </add>
-          </add>
-          <add>
-            <sub>
-              <segment_id />
-              <time />
-            </sub>
-            <add>
-              <time />
-              <adf />
-            </add>
-          </add>
-        </add>
-      </sub>
+    <add>
       <sin>
-        <mul>
-          <add>
-            <sin>
-              <time />
-            </sin>
-            <mul>
-              <adf />
-              <time />
-            </mul>
-          </add>
-          <add>
-            <sub>
-              <adf />
-              <lrf />
-            </sub>
-            <add>
-              <adf />
-              <lrf />
-            </add>
-          </add>
-        </mul>
+        <time />
       </sin>
-    </div>
+      <mul>
+        <adf />
+        <time />
+      </mul>
+    </add>
   </vertical>
 </genome>
