@@ -27,6 +27,7 @@ include(cmake/SnakebotTarget.cmake)
 add_subdirectory(common)
 add_subdirectory(worker)
 add_subdirectory(master)
+add_subdirectory(report)
 add_subdirectory(app)
 add_subdirectory(bench)
 

@@ -11,5 +11,6 @@ namespace snakebot::app {
 using CommandRun = std::function<int()>;
 
 void add_version_command(CLI::App& app, CommandRun& run);
+void add_report_command(CLI::App& app, CommandRun& run);
 
 }  // namespace snakebot::app

@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", SNAKEBOT_VERSION);
   snakebot::app::CommandRun run;
   snakebot::app::add_version_command(app, run);
+  snakebot::app::add_report_command(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

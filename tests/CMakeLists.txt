@@ -23,6 +23,7 @@ endfunction()
 snakebot_add_unit_tests(common_tests common snakebot_common)
 snakebot_add_unit_tests(worker_tests worker snakebot_worker)
 snakebot_add_unit_tests(master_tests master snakebot_master)
+snakebot_add_unit_tests(report_tests report snakebot_report)
 
 # Multi-rank tests: each file in tests/mpi is one program run under mpiexec with a fixed rank count.
 function(snakebot_add_mpi_test name src ranks)

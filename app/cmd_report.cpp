@@ -1,0 +1,63 @@
+// `snakebot report DIR`: the experiment report (Table 2, Figure 5, ...) into DIR/report/.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "app/commands.hpp"
+#include "report/report.hpp"
+
+namespace snakebot::app {
+
+namespace {
+
+struct ReportArgs {
+  std::string dir;
+  std::string out;
+  int population = 0;
+  double threshold = 100.0;
+  double z = 0.99;
+  bool no_render = false;
+};
+
+}  // namespace
+
+void add_report_command(CLI::App& app, CommandRun& run) {
+  auto args = std::make_shared<ReportArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "report",
+      "Write the report of an experiment folder (DIR/<approach>/run-NN/) into DIR/report/");
+  cmd->add_option("DIR", args->dir, "Experiment folder")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--out", args->out, "Report folder (default DIR/report)");
+  cmd->add_option("--population", args->population,
+                  "Population size M for the computational effort (default: the runs' config.toml)")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--threshold", args->threshold, "Fitness a successful run exceeds")
+      ->capture_default_str();
+  cmd->add_option("--z", args->z, "Wanted probability of success for the computational effort")
+      ->check(CLI::Range(0.01, 0.9999))
+      ->capture_default_str();
+  cmd->add_flag("--no-render", args->no_render, "Write data and gnuplot scripts but no PNGs");
+  cmd->callback([&run, args] {
+    run = [args] {
+      report::ReportOptions options;
+      options.success_threshold = args->threshold;
+      options.effort_z = args->z;
+      if (args->population > 0) options.population = args->population;
+      options.rendering =
+          args->no_render ? report::Rendering::ScriptsOnly : report::Rendering::Render;
+      const report::Experiment ex = report::read_experiment(args->dir);
+      const std::filesystem::path out = args->out.empty()
+                                            ? std::filesystem::path(args->dir) / "report"
+                                            : std::filesystem::path(args->out);
+      const report::ReportResult r = report::write_report(ex, out, options);
+      std::printf("report: %s (%d finished, %d unfinished runs)\n", r.markdown.string().c_str(),
+                  r.finished_runs, r.unfinished_runs);
+      if (!r.figure5.rendered && options.rendering == report::Rendering::Render)
+        std::fprintf(stderr, "report: figure 5 not rendered: %s\n", r.figure5.message.c_str());
+      return 0;
+    };
+  });
+}
+
+}  // namespace snakebot::app

@@ -1,0 +1,527 @@
+#include "report/report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "common/errors.hpp"
+
+namespace snakebot::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+std::vector<double> finished_best(const ApproachRuns& a) {
+  std::vector<double> v;
+  for (const RunRecord& r : a.runs)
+    if (r.finished()) v.push_back(r.summary.best_fitness);
+  return v;
+}
+
+std::string effort_text(const ApproachStatistics& s) {
+  if (!s.population) return "n/a (" + s.population_source + ")";
+  if (!s.effort.effort) return "∞ (no success)";
+  return fmt("%.0f", *s.effort.effort) + " (i = " + std::to_string(s.effort.best_generation) +
+         ", R = " + std::to_string(s.effort.runs_needed) + ")";
+}
+
+const char* method_name(MannWhitneyMethod m) {
+  return m == MannWhitneyMethod::Exact ? "exact" : "normal approx.";
+}
+
+// The paper's Table 2, for comparison.
+struct PaperColumn {
+  const char* approach;
+  const char* average;
+  const char* median;
+  const char* std_dev;
+  const char* above;
+};
+constexpr PaperColumn kPaper[] = {{"canonical", "43", "37", "23.5", "1 (2.6%)"},
+                                  {"seeding", "69.3", "67", "27.2", "3 (7.9%)"},
+                                  {"gt", "91.2", "91", "19.4", "8 (21%)"}};
+
+const PaperColumn* paper_column(const std::string& approach) {
+  for (const auto& c : kPaper)
+    if (approach == c.approach) return &c;
+  return nullptr;
+}
+
+}  // namespace
+
+std::vector<ApproachStatistics> table2(const Experiment& ex, const ReportOptions& options) {
+  std::vector<ApproachStatistics> out;
+  for (const ApproachRuns& a : ex.approaches) {
+    ApproachStatistics s;
+    s.approach = a.name;
+    s.total_runs = static_cast<int>(a.runs.size());
+    const std::vector<double> best = finished_best(a);
+    s.finished_runs = static_cast<int>(best.size());
+    s.best_of_run = summarize(best);
+    s.successes = static_cast<int>(std::count_if(
+        best.begin(), best.end(), [&](double f) { return f > options.success_threshold; }));
+    s.success_percent = best.empty() ? 0.0 : 100.0 * s.successes / static_cast<double>(best.size());
+
+    // M: the option, else the finished runs' config.toml (they must agree).
+    if (options.population) {
+      s.population = options.population;
+      s.population_source = "--population";
+    } else {
+      for (const RunRecord& r : a.runs) {
+        if (!r.finished() || !r.population) continue;
+        if (s.population && *s.population != *r.population) {
+          s.population.reset();
+          s.population_source = "runs disagree on population_size; pass --population";
+          break;
+        }
+        s.population = r.population;
+        s.population_source = "config.toml";
+      }
+      if (!s.population && s.population_source.empty())
+        s.population_source = "no population_size in config.toml; pass --population";
+    }
+
+    if (s.population && s.finished_runs > 0) {
+      std::vector<std::optional<int>> success;
+      int last = 0;
+      for (const RunRecord& r : a.runs) {
+        if (!r.finished()) continue;
+        success.push_back(r.success_generation(options.success_threshold));
+        last = std::max(last, static_cast<int>(r.rows.size()) - 1);
+      }
+      s.effort = computational_effort(success, last, *s.population, options.effort_z);
+    }
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+std::vector<PairTest> pairwise_tests(const Experiment& ex) {
+  std::vector<PairTest> out;
+  for (std::size_t i = 0; i < ex.approaches.size(); ++i)
+    for (std::size_t j = i + 1; j < ex.approaches.size(); ++j) {
+      const std::vector<double> a = finished_best(ex.approaches[i]);
+      const std::vector<double> b = finished_best(ex.approaches[j]);
+      if (a.empty() || b.empty()) continue;
+      out.push_back({ex.approaches[i].name, ex.approaches[j].name, static_cast<int>(a.size()),
+                     static_cast<int>(b.size()), mann_whitney_u(a, b)});
+    }
+  return out;
+}
+
+std::string table2_markdown(const std::vector<ApproachStatistics>& rows, const ReportOptions& o) {
+  std::string head = "| Statistic |";
+  std::string rule = "|---|";
+  for (const auto& r : rows) {
+    head += " " + r.approach + " |";
+    rule += "---:|";
+  }
+  auto line = [&](const std::string& label, auto cell) {
+    std::string s = "| ";
+    s += label;
+    s += " |";
+    for (const auto& r : rows) {
+      s += ' ';
+      s += cell(r);
+      s += " |";
+    }
+    s += '\n';
+    return s;
+  };
+  auto if_any = [](const ApproachStatistics& r, const std::string& text) {
+    return r.finished_runs == 0 ? std::string("—") : text;
+  };
+  const std::string threshold = fmt("%g", o.success_threshold);
+  std::string s = head + "\n" + rule + "\n";
+  s += line("Finished runs (of run folders)", [](const ApproachStatistics& r) {
+    return std::to_string(r.finished_runs) + " (of " + std::to_string(r.total_runs) + ")";
+  });
+  s += line("Average fitness", [&](const ApproachStatistics& r) {
+    return if_any(r, fmt("%.1f", r.best_of_run.mean));
+  });
+  s += line("Median fitness", [&](const ApproachStatistics& r) {
+    return if_any(r, fmt("%.1f", r.best_of_run.median));
+  });
+  s += line("Std. dev. of fitness", [&](const ApproachStatistics& r) {
+    return if_any(r, fmt("%.1f", r.best_of_run.std_dev));
+  });
+  s += line("Runs with fitness > " + threshold, [&](const ApproachStatistics& r) {
+    return if_any(r, std::to_string(r.successes) + " (" + fmt("%.1f", r.success_percent) + "%)");
+  });
+  s += line("Computational effort E (z = " + fmt("%g", 100.0 * o.effort_z) + "%)",
+            [&](const ApproachStatistics& r) { return if_any(r, effort_text(r)); });
+  s += line("Population M", [](const ApproachStatistics& r) {
+    return r.population ? std::to_string(*r.population) : std::string("?");
+  });
+  bool paper = false;
+  for (const auto& r : rows)
+    paper = paper || paper_column(r.approach) != nullptr;
+  if (paper) {
+    auto paper_cell = [](const ApproachStatistics& r, auto field) {
+      const PaperColumn* c = paper_column(r.approach);
+      return c ? std::string(field(*c)) : std::string("—");
+    };
+    s += line("*Paper: average*", [&](const auto& r) {
+      return paper_cell(r, [](const PaperColumn& c) { return c.average; });
+    });
+    s += line("*Paper: median*", [&](const auto& r) {
+      return paper_cell(r, [](const PaperColumn& c) { return c.median; });
+    });
+    s += line("*Paper: std. dev.*", [&](const auto& r) {
+      return paper_cell(r, [](const PaperColumn& c) { return c.std_dev; });
+    });
+    s += line("*Paper: runs > 100*", [&](const auto& r) {
+      return paper_cell(r, [](const PaperColumn& c) { return c.above; });
+    });
+  }
+  return s;
+}
+
+std::string table2_csv(const std::vector<ApproachStatistics>& rows) {
+  std::string s =
+      "approach,total_runs,finished_runs,average,median,std,min,max,runs_above_threshold,"
+      "percent_above_threshold,population,effort,effort_generation,effort_runs_needed\n";
+  char buf[512];
+  for (const auto& r : rows) {
+    const std::string effort =
+        r.effort.effort ? fmt("%.0f", *r.effort.effort) : std::string(r.population ? "inf" : "");
+    std::snprintf(buf, sizeof buf, "%s,%d,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%d,%.17g,%s,%s,%s,%s\n",
+                  r.approach.c_str(), r.total_runs, r.finished_runs, r.best_of_run.mean,
+                  r.best_of_run.median, r.best_of_run.std_dev, r.best_of_run.min, r.best_of_run.max,
+                  r.successes, r.success_percent,
+                  r.population ? std::to_string(*r.population).c_str() : "", effort.c_str(),
+                  r.effort.effort ? std::to_string(r.effort.best_generation).c_str() : "",
+                  r.effort.effort ? std::to_string(r.effort.runs_needed).c_str() : "");
+    s += buf;
+  }
+  return s;
+}
+
+std::string pairwise_markdown(const std::vector<PairTest>& tests) {
+  if (tests.empty()) return "No pair of approaches with finished runs.\n";
+  std::string s =
+      "| A | B | n A | n B | U A | U B | z | p (two-sided) | method |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---|\n";
+  char buf[512];
+  for (const auto& t : tests) {
+    std::snprintf(buf, sizeof buf, "| %s | %s | %d | %d | %.1f | %.1f | %s | %.4g | %s%s |\n",
+                  t.a.c_str(), t.b.c_str(), t.n_a, t.n_b, t.test.u_x, t.test.u_y,
+                  t.test.method == MannWhitneyMethod::Exact ? "—" : fmt("%.3f", t.test.z).c_str(),
+                  t.test.p_value, method_name(t.test.method), t.test.ties ? ", ties" : "");
+    s += buf;
+  }
+  return s;
+}
+
+std::string pairwise_csv(const std::vector<PairTest>& tests) {
+  std::string s = "approach_a,approach_b,n_a,n_b,u_a,u_b,z,p_two_sided,method,ties\n";
+  char buf[512];
+  for (const auto& t : tests) {
+    std::snprintf(buf, sizeof buf, "%s,%s,%d,%d,%.17g,%.17g,%.17g,%.17g,%s,%d\n", t.a.c_str(),
+                  t.b.c_str(), t.n_a, t.n_b, t.test.u_x, t.test.u_y, t.test.z, t.test.p_value,
+                  t.test.method == MannWhitneyMethod::Exact ? "exact" : "normal",
+                  t.test.ties ? 1 : 0);
+    s += buf;
+  }
+  return s;
+}
+
+std::string effort_csv(const std::vector<ApproachStatistics>& rows) {
+  std::string s = "approach,generation,cumulative_p,individuals\n";
+  char buf[256];
+  for (const auto& r : rows)
+    for (std::size_t i = 0; i < r.effort.cumulative_p.size(); ++i) {
+      const double ind = r.effort.individuals[i];
+      std::snprintf(buf, sizeof buf, "%s,%zu,%.17g,%s\n", r.approach.c_str(), i,
+                    r.effort.cumulative_p[i], std::isinf(ind) ? "inf" : fmt("%.0f", ind).c_str());
+      s += buf;
+    }
+  return s;
+}
+
+std::string runs_csv(const Experiment& ex, const ReportOptions& o) {
+  std::string s =
+      "approach,run,status,included,best_fitness,success_generation,stage,generation,evaluations,"
+      "simulations,wall_seconds,problem\n";
+  char buf[1024];
+  for (const auto& a : ex.approaches)
+    for (const auto& r : a.runs) {
+      const auto g = r.success_generation(o.success_threshold);
+      std::string problem = r.problem;
+      std::replace(problem.begin(), problem.end(), ',', ';');
+      std::replace(problem.begin(), problem.end(), '\n', ' ');
+      std::snprintf(buf, sizeof buf, "%s,%02d,%s,%d,%.17g,%s,%d,%d,%lld,%lld,%.17g,%s\n",
+                    a.name.c_str(), r.index, status_name(r.summary.status), r.finished() ? 1 : 0,
+                    r.summary.best_fitness, g ? std::to_string(*g).c_str() : "", r.summary.stage,
+                    r.summary.generation, r.summary.evaluations, r.summary.simulations,
+                    r.summary.wall_seconds, problem.c_str());
+      s += buf;
+    }
+  return s;
+}
+
+namespace {
+
+// One convergence series set: the runs of one approach in one stage.
+struct Series {
+  std::string approach;
+  int stage = 2;
+  std::vector<std::vector<double>> finished;  // best by generation, one vector per run
+  std::vector<std::vector<double>> unfinished;
+};
+
+Series collect(const ApproachRuns& a, int stage) {
+  Series s{a.name, stage, {}, {}};
+  for (const RunRecord& r : a.runs) {
+    std::vector<double> best;
+    for (const StatsRow& row : r.rows) {
+      if (row.stage != stage) continue;
+      if (static_cast<int>(best.size()) <= row.generation)
+        best.resize(static_cast<std::size_t>(row.generation) + 1, std::nan(""));
+      best[static_cast<std::size_t>(row.generation)] = row.best;
+    }
+    if (best.empty()) continue;
+    (r.finished() ? s.finished : s.unfinished).push_back(std::move(best));
+  }
+  return s;
+}
+
+// Mean over finished runs; a run that ended early (it reached the target) keeps its last value.
+std::vector<double> mean_curve(const std::vector<std::vector<double>>& runs, std::size_t length) {
+  std::vector<double> mean(length, std::nan(""));
+  if (runs.empty()) return mean;
+  for (std::size_t g = 0; g < length; ++g) {
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& run : runs) {
+      double v = std::nan("");
+      for (std::size_t k = std::min(g, run.size() - 1) + 1; k-- > 0;)
+        if (!std::isnan(run[k])) {
+          v = run[k];
+          break;
+        }
+      if (!std::isnan(v)) {
+        sum += v;
+        ++n;
+      }
+    }
+    if (n > 0) mean[g] = sum / n;
+  }
+  return mean;
+}
+
+std::string color_of(const std::string& approach, bool thick) {
+  if (approach == "canonical") return thick ? "#303030" : "#a0a0a0";
+  if (approach == "seeding") return thick ? "#0040c0" : "#90a8e0";
+  if (approach == "gt") return thick ? "#c02020" : "#e8a0a0";
+  return thick ? "#208020" : "#a0d0a0";
+}
+
+}  // namespace
+
+FigureResult write_figure5(const Experiment& ex, const fs::path& out_dir, Rendering rendering) {
+  fs::create_directories(out_dir);
+  // Panels: every approach's corridor stage, then stage 1 of those that have one.
+  struct Panel {
+    std::string title;
+    std::vector<Series> series;
+  };
+  std::vector<Panel> panels;
+  Panel stage1{"Stage 1 (sensorless, plain)", {}};
+  for (const ApproachRuns& a : ex.approaches) {
+    Series s2 = collect(a, 2);
+    if (!s2.finished.empty() || !s2.unfinished.empty())
+      panels.push_back(
+          {a.name + (a.name == "canonical" ? " (corridor)" : ": stage 2 (corridor)"), {s2}});
+    Series s1 = collect(a, 1);
+    if (!s1.finished.empty() || !s1.unfinished.empty()) stage1.series.push_back(std::move(s1));
+  }
+  if (!stage1.series.empty()) panels.insert(panels.begin() + (panels.empty() ? 0 : 1), stage1);
+
+  const int columns = panels.size() <= 1 ? 1 : 2;
+  const int rows = std::max(1, static_cast<int>((panels.size() + 1) / 2));
+  std::string gp = png_terminal(600 * columns, 420 * rows) + "\nset output 'fig5.png'\n";
+  gp += "set datafile missing 'NaN'\nset key top left\nset grid\n";
+  gp += "set xlabel 'generation'\nset ylabel 'best fitness'\n";
+  gp += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(columns) +
+        " title 'Figure 5: fitness convergence (thin: runs, thick: mean of finished runs, dashed: "
+        "unfinished)'\n";
+  if (panels.empty()) gp += "set title 'no stats.csv rows yet'\nplot NaN notitle\n";
+  for (const Panel& p : panels) {
+    gp += "set title '" + p.title + "'\n";
+    std::string plot = "plot ";
+    bool first = true;
+    auto add = [&](const std::string& clause) {
+      plot += (first ? "" : ", \\\n     ") + clause;
+      first = false;
+    };
+    for (const Series& s : p.series) {
+      std::size_t length = 0;
+      for (const auto& r : s.finished)
+        length = std::max(length, r.size());
+      for (const auto& r : s.unfinished)
+        length = std::max(length, r.size());
+      const std::string file = "fig5_stage" + std::to_string(s.stage) + "_" + s.approach + ".dat";
+      // Columns: generation, mean, finished runs, unfinished runs ("NaN" where a run has no row).
+      const std::vector<double> mean = mean_curve(s.finished, length);
+      std::string data = "# generation mean_of_finished";
+      data += " finished:" + std::to_string(s.finished.size());
+      data += " unfinished:" + std::to_string(s.unfinished.size()) + "\n";
+      for (std::size_t g = 0; g < length; ++g) {
+        data += std::to_string(g) + " " + (std::isnan(mean[g]) ? "NaN" : fmt("%.6g", mean[g]));
+        for (const auto* set : {&s.finished, &s.unfinished})
+          for (const auto& r : *set) {
+            data += ' ';
+            data += g < r.size() && !std::isnan(r[g]) ? fmt("%.6g", r[g]) : std::string("NaN");
+          }
+        data += "\n";
+      }
+      write_text_file(out_dir / file, data);
+      const int f0 = 3, f1 = 2 + static_cast<int>(s.finished.size());
+      const int u1 = f1 + static_cast<int>(s.unfinished.size());
+      if (!s.finished.empty())
+        add("for [c=" + std::to_string(f0) + ":" + std::to_string(f1) + "] '" + file +
+            "' using 1:c with lines lw 0.7 lc rgb '" + color_of(s.approach, false) + "' notitle");
+      if (!s.unfinished.empty())
+        add("for [c=" + std::to_string(f1 + 1) + ":" + std::to_string(u1) + "] '" + file +
+            "' using 1:c with lines lw 0.7 dt 2 lc rgb '" + color_of(s.approach, false) +
+            "' notitle");
+      if (!s.finished.empty())
+        add("'" + file + "' using 1:2 with lines lw 3 lc rgb '" + color_of(s.approach, true) +
+            "' title '" + s.approach + " mean (" + std::to_string(s.finished.size()) + " runs)'");
+    }
+    gp += plot + "\n";
+  }
+  gp += "unset multiplot\n";
+  const fs::path script = out_dir / "fig5.gp";
+  write_text_file(script, gp);
+  return render_gnuplot(script, out_dir / "fig5.png", rendering);
+}
+
+ReportResult write_report(const Experiment& ex, const fs::path& out_dir,
+                          const ReportOptions& options, const ReportExtras& extras) {
+  fs::create_directories(out_dir);
+  ReportResult result;
+  result.markdown = out_dir / "report.md";
+
+  const std::vector<ApproachStatistics> stats = table2(ex, options);
+  const std::vector<PairTest> tests = pairwise_tests(ex);
+  for (const auto& a : ex.approaches)
+    for (const auto& r : a.runs)
+      (r.finished() ? result.finished_runs : result.unfinished_runs)++;
+
+  write_text_file(out_dir / "table2.csv", table2_csv(stats));
+  write_text_file(out_dir / "mann_whitney.csv", pairwise_csv(tests));
+  write_text_file(out_dir / "effort.csv", effort_csv(stats));
+  write_text_file(out_dir / "runs.csv", runs_csv(ex, options));
+  result.figure5 = write_figure5(ex, out_dir, options.rendering);
+
+  const std::string threshold = fmt("%g", options.success_threshold);
+  std::string md = "# Experiment report\n\n";
+  md += "Experiment folder: `" + ex.dir.string() + "`. Written by `snakebot report`.\n\n";
+  const int total = result.finished_runs + result.unfinished_runs;
+  if (result.unfinished_runs > 0) {
+    md += "**Partial experiment: " + std::to_string(result.finished_runs) + " of " +
+          std::to_string(total) +
+          " runs finished.** The statistics cover finished runs only (summary.json status "
+          "\"finished\"); the unfinished runs are listed below and drawn dashed in Figure 5, "
+          "outside the means.\n\n";
+    md +=
+        "| Approach | Run | Status | Best so far | Stage | Generation | Problem |\n"
+        "|---|---|---|---:|---:|---:|---|\n";
+    for (const auto& a : ex.approaches)
+      for (const auto& r : a.runs) {
+        if (r.finished()) continue;
+        char buf[128];
+        std::snprintf(buf, sizeof buf, "run-%02d", r.index);
+        md += "| " + a.name + " | " + buf + " | " + status_name(r.summary.status) + " | " +
+              (r.summary.status == RunStatus::NoSummary || r.summary.status == RunStatus::Unreadable
+                   ? std::string("—")
+                   : fmt("%.1f", r.summary.best_fitness)) +
+              " | " + std::to_string(r.summary.stage) + " | " +
+              std::to_string(r.summary.generation) + " | " + r.problem + " |\n";
+      }
+    md += "\n";
+  } else {
+    md += "All " + std::to_string(total) + " runs finished.\n\n";
+  }
+
+  md += "## Table 2: best-of-run fitness\n\n";
+  md += table2_markdown(stats, options);
+  md +=
+      "\nCSV: [table2.csv](table2.csv), every run: [runs.csv](runs.csv), the effort curves "
+      "P(M, i) and I(M, i, z): [effort.csv](effort.csv).\n\n";
+  md +=
+      "Best-of-run fitness is summary.json's `best_fitness` of each finished run. Std. dev. is "
+      "the sample standard deviation (divisor n − 1). A run counts as successful when its "
+      "best-of-run fitness exceeds " +
+      threshold + ".\n\n";
+  md +=
+      "Computational effort (Koza 1992): a run's success generation i is the first corridor-stage "
+      "generation whose best fitness exceeds " +
+      threshold +
+      ", counted over both stages (stage-1 generations of that run + the stage-2 generation, both "
+      "from 0), so the two-stage approaches pay for their stage 1. P(M, i) is the share of "
+      "finished runs that succeeded by generation i, I(M, i, z) = M · (i + 1) · ceil(ln(1 − z) / "
+      "ln(1 − P(M, i))) the individuals to process for success with probability z, and E = "
+      "min_i I(M, i, z), reached at i with R runs. M is the population size, the same in both "
+      "stages (as in the paper: 200).\n\n";
+
+  md += "## Mann–Whitney U tests (two-sided)\n\n";
+  md += pairwise_markdown(tests);
+  md +=
+      "\nCSV: [mann_whitney.csv](mann_whitney.csv). U A counts the pairs (a, b) with a > b (ties "
+      "½). Without ties and with both samples of at most " +
+      std::to_string(kMannWhitneyExactLimit) +
+      " runs, p is exact: twice the smaller tail of U's exact null distribution (capped at 1). "
+      "Otherwise p comes from the normal approximation with the tie-corrected variance "
+      "n_A n_B / 12 · ((N + 1) − Σ(t³ − t) / (N (N − 1))) and a continuity correction of ½.\n\n";
+
+  md += "## Figure 5: fitness convergence\n\n";
+  if (result.figure5.rendered)
+    md += "![Figure 5](fig5.png)\n\n";
+  else
+    md += "Figure 5 was not rendered: " + result.figure5.message + "\n\n";
+  md +=
+      "One panel per approach's corridor stage and one for stage 1 (sensorless, on the plain) of "
+      "the two-stage approaches. Thin lines: the best fitness of every run by generation; thick: "
+      "the mean over finished runs (a run that stopped early at the target keeps its last value); "
+      "dashed: unfinished runs. Data: `fig5_stage<S>_<approach>.dat` (generation, mean, one "
+      "column per run), script `fig5.gp`.\n\n";
+
+  md += "## Figure 6: trajectory of a best-of-run bot\n\n";
+  if (extras.figure6.empty()) {
+    md +=
+        "Not in this report: it needs the simulation to record the trajectory of a best-of-run "
+        "genome (`report::write_trajectory_figure`).\n\n";
+  }
+  for (const FigureResult& f : extras.figure6) {
+    if (f.rendered)
+      md += "![" + f.png.stem().string() + "](" + f.png.filename().string() + ")\n\n";
+    else
+      md += "`" + f.script.filename().string() + "` not rendered: " + f.message + "\n\n";
+  }
+
+  md += "## Robustness on unseen maps\n\n";
+  if (extras.robustness) {
+    md += robustness_markdown(*extras.robustness, options.success_threshold);
+    md += "\nCSV: [robustness.csv](robustness.csv). " + extras.robustness_note + "\n\n";
+    write_text_file(out_dir / "robustness.csv", robustness_csv(*extras.robustness));
+  } else {
+    md +=
+        "Not in this report: it needs the simulation to re-evaluate every best-of-run genome "
+        "(`report::reevaluate`).\n\n";
+  }
+  write_text_file(result.markdown, md);
+  return result;
+}
+
+}  // namespace snakebot::report

@@ -1,0 +1,83 @@
+// The experiment report: Table 2 (best-of-run statistics, Mann–Whitney U tests, computational
+// effort), Figure 5 (convergence) and, when the caller supplies them, Figure 6 and the robustness
+// table. Writes DIR/report/report.md with a CSV beside every table and PNGs via gnuplot.
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/gnuplot.hpp"
+#include "report/robustness.hpp"
+#include "report/run_folder.hpp"
+#include "report/stats.hpp"
+
+namespace snakebot::report {
+
+struct ReportOptions {
+  double success_threshold = 100.0;  // fitness a run must exceed to count as successful
+  double effort_z = 0.99;            // wanted probability of success for Koza's effort
+  std::optional<int> population;     // M; overrides population_size of the runs' config.toml
+  Rendering rendering = Rendering::Render;
+};
+
+// One approach's column of Table 2 (finished runs only).
+struct ApproachStatistics {
+  std::string approach;
+  int total_runs = 0;     // run folders found
+  int finished_runs = 0;  // summary.json status "finished" (the sample)
+  SampleSummary best_of_run;
+  int successes = 0;           // finished runs whose best-of-run fitness > threshold
+  double success_percent = 0;  // 100 · successes / finished_runs
+  std::optional<int> population;
+  std::string population_source;  // "--population", "config.toml" or why it is unknown
+  EffortResult effort;            // over finished runs (empty if the population is unknown)
+};
+
+struct PairTest {
+  std::string a;
+  std::string b;
+  int n_a = 0;
+  int n_b = 0;
+  MannWhitneyResult test;
+};
+
+// The statistics of Table 2 for every approach present.
+std::vector<ApproachStatistics> table2(const Experiment& ex, const ReportOptions& options);
+// Mann–Whitney U between every pair of approaches with at least one finished run each.
+std::vector<PairTest> pairwise_tests(const Experiment& ex);
+
+// Markdown and CSV forms of the tables (exactly what report.md and the CSV files hold).
+std::string table2_markdown(const std::vector<ApproachStatistics>& rows, const ReportOptions& o);
+std::string table2_csv(const std::vector<ApproachStatistics>& rows);
+std::string pairwise_markdown(const std::vector<PairTest>& tests);
+std::string pairwise_csv(const std::vector<PairTest>& tests);
+std::string effort_csv(const std::vector<ApproachStatistics>& rows);
+std::string runs_csv(const Experiment& ex, const ReportOptions& o);
+
+// Figure 5: one panel per approach's corridor stage, plus one panel for stage 1 of the two-stage
+// approaches; thin lines per run, thick per-approach mean over finished runs. Writes
+// fig5.gp, fig5_<stage>_<approach>.dat and fig5.png into `out_dir`.
+FigureResult write_figure5(const Experiment& ex, const std::filesystem::path& out_dir,
+                           Rendering rendering);
+
+// What the simulation-backed parts add to a report (filled by the caller that can simulate).
+struct ReportExtras {
+  std::optional<std::vector<RobustnessRow>> robustness;  // per approach
+  std::string robustness_note;                           // how it was computed (maps, seeds)
+  std::vector<FigureResult> figure6;                     // one per approach shown
+};
+
+struct ReportResult {
+  std::filesystem::path markdown;
+  int finished_runs = 0;
+  int unfinished_runs = 0;
+  FigureResult figure5;
+};
+
+// Reads nothing: writes the whole report of `ex` into `out_dir` (created if needed).
+ReportResult write_report(const Experiment& ex, const std::filesystem::path& out_dir,
+                          const ReportOptions& options, const ReportExtras& extras = {});
+
+}  // namespace snakebot::report

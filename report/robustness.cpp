@@ -1,0 +1,102 @@
+#include "report/robustness.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <limits>
+#include <map>
+
+#include "common/random.hpp"
+
+namespace snakebot::report {
+
+std::vector<UnseenTrial> unseen_trials(std::uint64_t report_seed, int n) {
+  std::vector<UnseenTrial> trials;
+  for (int i = 0; i < n; ++i) {
+    const auto index = static_cast<std::uint64_t>(i);
+    trials.push_back({i, derive_seed(report_seed, 3, 0, index, StreamPurpose::MapSeed),
+                      derive_seed(report_seed, 3, 0, index, StreamPurpose::TrialSeeds)});
+  }
+  return trials;
+}
+
+std::vector<std::vector<double>> reevaluate(const std::vector<BestOfRun>& genomes,
+                                            const std::vector<UnseenTrial>& trials,
+                                            const TrialEvaluator& evaluate) {
+  std::vector<std::vector<double>> out;
+  out.reserve(genomes.size());
+  for (const BestOfRun& g : genomes) {
+    std::vector<double> row;
+    for (const UnseenTrial& t : trials)
+      row.push_back(evaluate(g.genome, t));
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+std::vector<RobustnessRow> robustness_table(const std::vector<BestOfRun>& genomes,
+                                            const std::vector<std::vector<double>>& fitness,
+                                            double threshold) {
+  std::vector<RobustnessRow> rows;
+  std::map<std::string, std::size_t> where;
+  std::vector<double> sums, above;
+  for (std::size_t g = 0; g < genomes.size() && g < fitness.size(); ++g) {
+    const auto& f = fitness[g];
+    if (f.empty()) continue;
+    auto [it, fresh] = where.try_emplace(genomes[g].approach, rows.size());
+    if (fresh) {
+      RobustnessRow r;
+      r.approach = genomes[g].approach;
+      r.min = std::numeric_limits<double>::infinity();
+      rows.push_back(r);
+      sums.push_back(0.0);
+      above.push_back(0.0);
+    }
+    const std::size_t i = it->second;
+    RobustnessRow& r = rows[i];
+    ++r.genomes;
+    double worst = std::numeric_limits<double>::infinity();
+    for (const double v : f) {
+      ++r.trials;
+      sums[i] += v;
+      if (v > threshold) above[i] += 1.0;
+      worst = std::min(worst, v);
+    }
+    r.min = std::min(r.min, worst);
+    r.mean_of_worst += worst;
+  }
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    rows[i].mean = sums[i] / rows[i].trials;
+    rows[i].share_above = above[i] / rows[i].trials;
+    rows[i].mean_of_worst /= rows[i].genomes;
+  }
+  return rows;
+}
+
+std::string robustness_markdown(const std::vector<RobustnessRow>& rows, double threshold) {
+  char buf[256];
+  std::string s =
+      "| Approach | Genomes | Trials | Mean fitness | Worst trial | Mean of each genome's worst | "
+      "Trials > ";
+  std::snprintf(buf, sizeof buf, "%g |\n|---|---:|---:|---:|---:|---:|---:|\n", threshold);
+  s += buf;
+  for (const auto& r : rows) {
+    std::snprintf(buf, sizeof buf, "| %s | %d | %d | %.1f | %.1f | %.1f | %.1f%% |\n",
+                  r.approach.c_str(), r.genomes, r.trials, r.mean, r.min, r.mean_of_worst,
+                  100.0 * r.share_above);
+    s += buf;
+  }
+  return s;
+}
+
+std::string robustness_csv(const std::vector<RobustnessRow>& rows) {
+  std::string s = "approach,genomes,trials,mean,min,mean_of_worst,share_above\n";
+  char buf[256];
+  for (const auto& r : rows) {
+    std::snprintf(buf, sizeof buf, "%s,%d,%d,%.17g,%.17g,%.17g,%.17g\n", r.approach.c_str(),
+                  r.genomes, r.trials, r.mean, r.min, r.mean_of_worst, r.share_above);
+    s += buf;
+  }
+  return s;
+}
+
+}  // namespace snakebot::report

@@ -1,0 +1,61 @@
+// Robustness (the paper's qualitative "re-run on maps with differently arranged obstacles", made
+// quantitative): every best-of-run genome re-evaluated on N unseen corridor maps with unseen trial
+// seeds, summarised per approach. The simulation is the caller's: it passes an evaluator, so this
+// library does not depend on the worker.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "common/genome.hpp"
+
+namespace snakebot::report {
+
+// The best genome of one finished run.
+struct BestOfRun {
+  std::string approach;
+  int run = 0;
+  Genome genome;
+};
+
+// One unseen trial: a corridor map seed and a trial seed never used by evolution.
+struct UnseenTrial {
+  int index = 0;  // 0 .. N−1
+  std::uint64_t map_seed = 0;
+  std::uint64_t trial_seed = 0;
+};
+
+// The N unseen trials derived from `report_seed`: map and trial seeds come from derive_seed
+// (report_seed, stage 3, generation 0, index i, MapSeed / TrialSeeds). Stage 3 is used by no
+// evolution, so these maps and seeds are unseen by construction.
+std::vector<UnseenTrial> unseen_trials(std::uint64_t report_seed, int n);
+
+// Fitness of one genome in one unseen trial (the caller runs the simulation).
+using TrialEvaluator = std::function<double(const Genome&, const UnseenTrial&)>;
+
+// The fitness of every genome in every trial: result[g][t].
+std::vector<std::vector<double>> reevaluate(const std::vector<BestOfRun>& genomes,
+                                            const std::vector<UnseenTrial>& trials,
+                                            const TrialEvaluator& evaluate);
+
+struct RobustnessRow {
+  std::string approach;
+  int genomes = 0;
+  int trials = 0;              // genomes × trials per genome
+  double mean = 0.0;           // over all trials of all genomes
+  double min = 0.0;            // the worst single trial
+  double mean_of_worst = 0.0;  // mean over genomes of each genome's worst trial
+  double share_above = 0.0;    // share of trials with fitness > threshold, 0..1
+};
+
+// Per approach (in order of first appearance), from reevaluate()'s result.
+std::vector<RobustnessRow> robustness_table(const std::vector<BestOfRun>& genomes,
+                                            const std::vector<std::vector<double>>& fitness,
+                                            double threshold);
+
+std::string robustness_markdown(const std::vector<RobustnessRow>& rows, double threshold);
+std::string robustness_csv(const std::vector<RobustnessRow>& rows);
+
+}  // namespace snakebot::report

@@ -1,0 +1,372 @@
+#include "report/run_folder.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "common/config_reader.hpp"
+#include "common/errors.hpp"
+
+namespace snakebot::report {
+
+namespace fs = std::filesystem;
+
+const char* status_name(RunStatus status) {
+  switch (status) {
+    case RunStatus::Running:
+      return "running";
+    case RunStatus::Stopped:
+      return "stopped";
+    case RunStatus::Finished:
+      return "finished";
+    case RunStatus::Failed:
+      return "failed";
+    case RunStatus::NoSummary:
+      return "no summary";
+    case RunStatus::Unreadable:
+      return "unreadable";
+  }
+  return "?";
+}
+
+int RunRecord::stage1_generations() const {
+  return static_cast<int>(
+      std::count_if(rows.begin(), rows.end(), [](const StatsRow& r) { return r.stage == 1; }));
+}
+
+std::optional<int> RunRecord::success_generation(double threshold) const {
+  const int offset = stage1_generations();
+  for (const StatsRow& r : rows)
+    if (r.stage != 1 && r.best > threshold) return offset + r.generation;
+  return std::nullopt;
+}
+
+namespace {
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot be read");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// A cursor over JSON text that knows its line for error messages.
+class JsonCursor {
+ public:
+  JsonCursor(const std::string& text, const std::string& source) : text_(text), source_(source) {}
+
+  void skip_space() {
+    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_])))
+      ++pos_;
+  }
+  bool at_end() const { return pos_ >= text_.size(); }
+  char peek() const { return at_end() ? '\0' : text_[pos_]; }
+  void expect(char c) {
+    skip_space();
+    if (peek() != c) fail(std::string("expected '") + c + "'");
+    ++pos_;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    const long line =
+        1 + std::count(text_.begin(),
+                       text_.begin() + static_cast<long>(std::min(pos_, text_.size())), '\n');
+    throw InputError(located(source_, line, what));
+  }
+
+  std::string string_value() {
+    expect('"');
+    std::string out;
+    while (true) {
+      if (at_end()) fail("unterminated string");
+      const char c = text_[pos_++];
+      if (c == '"') return out;
+      if (c != '\\') {
+        out += c;
+        continue;
+      }
+      if (at_end()) fail("unterminated escape");
+      const char e = text_[pos_++];
+      switch (e) {
+        case '"':
+          out += '"';
+          break;
+        case '\\':
+          out += '\\';
+          break;
+        case '/':
+          out += '/';
+          break;
+        case 'n':
+          out += '\n';
+          break;
+        case 't':
+          out += '\t';
+          break;
+        case 'r':
+          out += '\r';
+          break;
+        case 'b':
+          out += '\b';
+          break;
+        case 'f':
+          out += '\f';
+          break;
+        case 'u': {
+          // Only ASCII escapes are meaningful in a summary; others are kept as '?'.
+          if (pos_ + 4 > text_.size()) fail("short \\u escape");
+          unsigned code = 0;
+          const auto [p, ec] =
+              std::from_chars(text_.data() + pos_, text_.data() + pos_ + 4, code, 16);
+          if (ec != std::errc() || p != text_.data() + pos_ + 4) fail("bad \\u escape");
+          pos_ += 4;
+          out += code < 0x80 ? static_cast<char>(code) : '?';
+          break;
+        }
+        default:
+          fail(std::string("bad escape \\") + e);
+      }
+    }
+  }
+
+  // A scalar value: a string (unescaped) or the raw text of a number/true/false/null.
+  std::string scalar_value() {
+    skip_space();
+    if (peek() == '"') return string_value();
+    if (peek() == '{' || peek() == '[') fail("nested objects and arrays are not expected here");
+    const std::size_t start = pos_;
+    while (!at_end() && (std::isalnum(static_cast<unsigned char>(peek())) || peek() == '-' ||
+                         peek() == '+' || peek() == '.'))
+      ++pos_;
+    if (start == pos_) fail("expected a value");
+    return text_.substr(start, pos_ - start);
+  }
+
+ private:
+  const std::string& text_;
+  const std::string& source_;
+  std::size_t pos_ = 0;
+};
+
+double to_number(const std::map<std::string, std::string>& m, const std::string& key,
+                 const std::string& source) {
+  const auto it = m.find(key);
+  if (it == m.end()) throw InputError(source + ": key \"" + key + "\" is missing");
+  double v = 0.0;
+  const auto [p, ec] = std::from_chars(it->second.data(), it->second.data() + it->second.size(), v);
+  if (ec != std::errc() || p != it->second.data() + it->second.size())
+    throw InputError(source + ": key \"" + key + "\" must be a number, not \"" + it->second + "\"");
+  return v;
+}
+
+std::optional<int> find_population(const toml::table& table) {
+  if (const auto v = table["population_size"].value<std::int64_t>()) return static_cast<int>(*v);
+  for (const auto& [key, node] : table)
+    if (const toml::table* sub = node.as_table())
+      if (const auto found = find_population(*sub)) return found;
+  return std::nullopt;
+}
+
+int approach_rank(const std::string& name) {
+  if (name == "canonical") return 0;
+  if (name == "seeding") return 1;
+  if (name == "gt") return 2;
+  return 3;
+}
+
+}  // namespace
+
+std::map<std::string, std::string> parse_flat_json(const std::string& text,
+                                                   const std::string& source) {
+  JsonCursor c(text, source);
+  std::map<std::string, std::string> out;
+  c.expect('{');
+  c.skip_space();
+  if (c.peek() == '}') {
+    c.expect('}');
+  } else {
+    while (true) {
+      c.skip_space();
+      std::string key = c.string_value();
+      c.expect(':');
+      out[key] = c.scalar_value();
+      c.skip_space();
+      if (c.peek() == ',') {
+        c.expect(',');
+        continue;
+      }
+      c.expect('}');
+      break;
+    }
+  }
+  c.skip_space();
+  if (!c.at_end()) c.fail("text after the closing '}'");
+  return out;
+}
+
+RunSummary parse_summary(const std::string& text, const std::string& source) {
+  const auto m = parse_flat_json(text, source);
+  RunSummary s;
+  const auto status = m.find("status");
+  if (status == m.end()) throw InputError(source + ": key \"status\" is missing");
+  if (status->second == "running")
+    s.status = RunStatus::Running;
+  else if (status->second == "stopped")
+    s.status = RunStatus::Stopped;
+  else if (status->second == "finished")
+    s.status = RunStatus::Finished;
+  else if (status->second == "failed")
+    s.status = RunStatus::Failed;
+  else
+    throw InputError(source +
+                     ": key \"status\" must be running, stopped, finished or failed, not \"" +
+                     status->second + "\"");
+  if (const auto a = m.find("approach"); a != m.end()) s.approach = a->second;
+  s.best_fitness = to_number(m, "best_fitness", source);
+  if (m.count("seed")) s.seed = static_cast<long long>(to_number(m, "seed", source));
+  if (m.count("stage")) s.stage = static_cast<int>(to_number(m, "stage", source));
+  if (m.count("generation")) s.generation = static_cast<int>(to_number(m, "generation", source));
+  if (m.count("evaluations"))
+    s.evaluations = static_cast<long long>(to_number(m, "evaluations", source));
+  if (m.count("simulations"))
+    s.simulations = static_cast<long long>(to_number(m, "simulations", source));
+  if (m.count("wall_seconds")) s.wall_seconds = to_number(m, "wall_seconds", source);
+  if (const auto r = m.find("reached_target"); r != m.end()) s.reached_target = r->second == "true";
+  return s;
+}
+
+std::vector<StatsRow> parse_stats_csv(const std::string& text, const std::string& source) {
+  std::istringstream in(text);
+  std::string line;
+  long line_no = 0;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream s(l);
+    while (std::getline(s, cell, ','))
+      cells.push_back(cell);
+    if (!l.empty() && l.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  if (!std::getline(in, line))
+    throw InputError(located(source, 1, "empty file, expected a header"));
+  ++line_no;
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  const std::vector<std::string> header = split(line);
+  auto column = [&](const std::string& name, bool required) -> int {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) {
+      if (required) throw InputError(located(source, 1, "header has no column \"" + name + "\""));
+      return -1;
+    }
+    return static_cast<int>(it - header.begin());
+  };
+  const int c_stage = column("stage", true), c_gen = column("generation", true),
+            c_best = column("best", true), c_eval = column("evaluations", false),
+            c_sim = column("simulations", false), c_mean = column("mean", false),
+            c_median = column("median", false), c_std = column("std", false),
+            c_size = column("mean_tree_size", false), c_rough = column("rough", false),
+            c_wall = column("wall_seconds", false);
+  std::vector<StatsRow> rows;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    const std::vector<std::string> cells = split(line);
+    if (cells.size() != header.size())
+      throw InputError(located(source, line_no,
+                               "expected " + std::to_string(header.size()) + " columns, found " +
+                                   std::to_string(cells.size())));
+    auto number = [&](int c) {
+      if (c < 0) return 0.0;
+      const std::string& cell = cells[static_cast<std::size_t>(c)];
+      double v = 0.0;
+      const auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+      if (ec != std::errc() || p != cell.data() + cell.size())
+        throw InputError(located(source, line_no,
+                                 "column \"" + header[static_cast<std::size_t>(c)] +
+                                     "\" is not a number: \"" + cell + "\""));
+      return v;
+    };
+    StatsRow r;
+    r.stage = static_cast<int>(number(c_stage));
+    r.generation = static_cast<int>(number(c_gen));
+    if (r.stage != 1 && r.stage != 2)
+      throw InputError(located(source, line_no, "stage must be 1 or 2"));
+    if (r.generation < 0) throw InputError(located(source, line_no, "generation must be >= 0"));
+    r.best = number(c_best);
+    r.evaluations = number(c_eval);
+    r.simulations = number(c_sim);
+    r.mean = number(c_mean);
+    r.median = number(c_median);
+    r.std_dev = number(c_std);
+    r.mean_tree_size = number(c_size);
+    r.rough = static_cast<int>(number(c_rough));
+    r.wall_seconds = number(c_wall);
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+RunRecord read_run_folder(const fs::path& dir, const std::string& approach, int index) {
+  RunRecord rec;
+  rec.dir = dir;
+  rec.approach = approach;
+  rec.index = index;
+  const fs::path summary = dir / "summary.json";
+  try {
+    if (fs::exists(summary)) rec.summary = parse_summary(read_text(summary), summary.string());
+  } catch (const InputError& e) {
+    rec.summary.status = RunStatus::Unreadable;
+    rec.problem = e.what();
+  }
+  // stats.csv and config.toml of a damaged folder are still read for the figure, if they can be.
+  const fs::path stats = dir / "stats.csv";
+  try {
+    if (fs::exists(stats))
+      rec.rows = parse_stats_csv(read_text(stats), stats.string());
+    else if (rec.summary.status == RunStatus::Finished)
+      rec.problem = stats.string() + ": missing";
+  } catch (const InputError& e) {
+    if (rec.problem.empty()) rec.problem = e.what();
+  }
+  const fs::path config = dir / "config.toml";
+  try {
+    if (fs::exists(config)) rec.population = find_population(parse_toml_file(config.string()));
+  } catch (const InputError& e) {
+    if (rec.problem.empty()) rec.problem = e.what();
+  }
+  return rec;
+}
+
+Experiment read_experiment(const fs::path& dir) {
+  if (!fs::is_directory(dir)) throw InputError(dir.string() + ": not a directory");
+  Experiment ex;
+  ex.dir = dir;
+  const std::regex run_name("run-([0-9]+)");
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    if (!entry.is_directory() || entry.path().filename() == "report") continue;
+    ApproachRuns approach{entry.path().filename().string(), {}};
+    for (const auto& run : fs::directory_iterator(entry.path())) {
+      std::smatch m;
+      const std::string name = run.path().filename().string();
+      if (!run.is_directory() || !std::regex_match(name, m, run_name)) continue;
+      approach.runs.push_back(read_run_folder(run.path(), approach.name, std::stoi(m[1].str())));
+    }
+    if (approach.runs.empty()) continue;
+    std::sort(approach.runs.begin(), approach.runs.end(),
+              [](const RunRecord& a, const RunRecord& b) { return a.index < b.index; });
+    ex.approaches.push_back(std::move(approach));
+  }
+  if (ex.approaches.empty())
+    throw InputError(dir.string() + ": no run folders (expected DIR/<approach>/run-NN/)");
+  std::sort(
+      ex.approaches.begin(), ex.approaches.end(), [](const ApproachRuns& a, const ApproachRuns& b) {
+        return std::pair(approach_rank(a.name), a.name) < std::pair(approach_rank(b.name), b.name);
+      });
+  return ex;
+}
+
+}  // namespace snakebot::report

@@ -1,0 +1,63 @@
+// The statistics of the report: sample summaries, the two-sided Mann–Whitney U test and Koza's
+// computational effort. Pure functions of their inputs; no I/O.
+#pragma once
+
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace snakebot::report {
+
+// Mean, median and sample standard deviation (divisor n − 1; 0 for n < 2) of a sample.
+struct SampleSummary {
+  int n = 0;
+  double mean = 0.0;
+  double median = 0.0;
+  double std_dev = 0.0;
+  double min = 0.0;
+  double max = 0.0;
+};
+SampleSummary summarize(std::span<const double> values);
+
+// How a Mann–Whitney p-value was obtained.
+enum class MannWhitneyMethod {
+  Exact,               // exact null distribution of U (no ties, both samples ≤ kExactLimit)
+  NormalApproximation  // normal approximation, tie-corrected variance, continuity correction 0.5
+};
+
+struct MannWhitneyResult {
+  double u_x = 0.0;      // U of the first sample: pairs (x, y) with x > y, ties counted 1/2
+  double u_y = 0.0;      // U of the second sample; u_x + u_y = n_x · n_y
+  double z = 0.0;        // standardised statistic (normal approximation only, 0 for exact)
+  double p_value = 1.0;  // two-sided
+  MannWhitneyMethod method = MannWhitneyMethod::Exact;
+  bool ties = false;
+};
+
+// Samples up to this size (each) without ties get the exact distribution.
+inline constexpr int kMannWhitneyExactLimit = 50;
+
+// Two-sided Mann–Whitney U test of x against y. Both samples need at least one value.
+MannWhitneyResult mann_whitney_u(std::span<const double> x, std::span<const double> y);
+
+// Standard normal upper tail Q(z) = P(Z > z).
+double normal_upper_tail(double z);
+
+// Koza's computational effort from a set of runs.
+struct EffortResult {
+  int runs = 0;                      // runs counted (the denominator of P)
+  int successes = 0;                 // runs that succeeded at some generation
+  std::vector<double> cumulative_p;  // P(M, i) for i = 0 .. last generation
+  std::vector<double> individuals;   // I(M, i, z), +inf where P(M, i) = 0
+  std::optional<double> effort;      // E = min_i I(M, i, z); empty if no run succeeded
+  int best_generation = -1;          // i* where the minimum is reached
+  int runs_needed = 0;               // R(z) = ceil(ln(1 − z) / ln(1 − P(M, i*)))
+};
+
+// `success_generation[r]` is the (0-based, cumulative over stages) generation at which run r first
+// succeeded, or empty if it never did; `last_generation` is the largest generation of the curve;
+// `population` is M; `z` the wanted probability of success (e.g. 0.99).
+EffortResult computational_effort(std::span<const std::optional<int>> success_generation,
+                                  int last_generation, int population, double z);
+
+}  // namespace snakebot::report
