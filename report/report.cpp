@@ -350,7 +350,7 @@ FigureResult write_figure5(const Experiment& ex, const fs::path& out_dir, Render
   const int rows = std::max(1, static_cast<int>((panels.size() + 1) / 2));
   std::string gp = png_terminal(600 * columns, 420 * rows) + "\nset output 'fig5.png'\n";
   gp += "set datafile missing 'NaN'\nset key top left\nset grid\n";
-  gp += "set xlabel 'generation'\nset ylabel 'best fitness'\n";
+  gp += "set xlabel 'generation'\nset ylabel 'best fitness'\nset yrange [0:*]\n";
   gp += "set multiplot layout " + std::to_string(rows) + "," + std::to_string(columns) +
         " title 'Figure 5: fitness convergence (thin: runs, thick: mean of finished runs, dashed: "
         "unfinished)'\n";

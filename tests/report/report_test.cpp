@@ -1,0 +1,256 @@
+// The report over synthetic experiment folders written here: Table 2 values, the Markdown and CSV
+// files, Figure 5, and a partial experiment.
+#include "report/report.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "common/errors.hpp"
+
+namespace snakebot::report {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void spit(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+// A run whose stage-2 best fitness climbs linearly from `start` to `final_best` over `gens`
+// generations, after `stage1` sensorless generations.
+void write_run(const fs::path& exp, const std::string& approach, int index, double final_best,
+               int gens, int stage1, const std::string& status = "finished", double start = 10.0) {
+  char name[32];
+  std::snprintf(name, sizeof name, "run-%02d", index);
+  const fs::path dir = exp / approach / name;
+  std::string csv =
+      "stage,generation,evaluations,simulations,best,mean,median,std,mean_tree_size,rough,wall_"
+      "seconds\n";
+  double evals = 0;
+  for (int g = 0; g < stage1; ++g) {
+    evals += 20;
+    csv += "1," + std::to_string(g) + "," + std::to_string(evals) + ",20," +
+           std::to_string(50.0 + 5.0 * g) + ",30,30,5,12,0,1\n";
+  }
+  for (int g = 0; g < gens; ++g) {
+    evals += 20;
+    const double best = gens == 1 ? final_best : start + (final_best - start) * g / (gens - 1);
+    char row[256];
+    std::snprintf(row, sizeof row, "2,%d,%g,20,%.17g,20,20,4,15,%d,2\n", g, evals, best,
+                  best >= 60 ? 1 : 0);
+    csv += row;
+  }
+  spit(dir / "stats.csv", csv);
+  spit(dir / "config.toml", "approach = \"" + approach + "\"\n[evolution]\npopulation_size = 20\n");
+  char json[512];
+  std::snprintf(json, sizeof json,
+                "{\"status\": \"%s\", \"approach\": \"%s\", \"seed\": %d, \"best_fitness\": %.17g, "
+                "\"stage\": 2, \"generation\": %d, \"evaluations\": %g, \"simulations\": %g, "
+                "\"wall_seconds\": 3.5, \"reached_target\": %s}\n",
+                status.c_str(), approach.c_str(), 100 + index, final_best, gens - 1, evals, evals,
+                final_best >= 120 ? "true" : "false");
+  spit(dir / "summary.json", json);
+}
+
+class ReportTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("snakebot-report-test-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    // canonical: 20, 40, 60, 105 (the last succeeds at generation 4 of 5).
+    write_run(dir_, "canonical", 0, 20, 5, 0);
+    write_run(dir_, "canonical", 1, 40, 5, 0);
+    write_run(dir_, "canonical", 2, 60, 5, 0);
+    write_run(dir_, "canonical", 3, 105, 5, 0);
+    // gt: 3 stage-1 generations each; 90, 110, 125 (ends early at generation 2 of 3).
+    write_run(dir_, "gt", 0, 90, 4, 3);
+    write_run(dir_, "gt", 1, 110, 4, 3);
+    write_run(dir_, "gt", 2, 125, 3, 3);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(ReportTest, Table2Values) {
+  const Experiment ex = read_experiment(dir_);
+  ASSERT_EQ(ex.approaches.size(), 2u);
+  EXPECT_EQ(ex.approaches[0].name, "canonical");
+  EXPECT_EQ(ex.approaches[1].name, "gt");
+  const auto rows = table2(ex, {});
+  const ApproachStatistics& c = rows[0];
+  EXPECT_EQ(c.finished_runs, 4);
+  EXPECT_DOUBLE_EQ(c.best_of_run.mean, 56.25);
+  EXPECT_DOUBLE_EQ(c.best_of_run.median, 50.0);
+  EXPECT_EQ(c.successes, 1);
+  EXPECT_DOUBLE_EQ(c.success_percent, 25.0);
+  ASSERT_TRUE(c.population.has_value());
+  EXPECT_EQ(*c.population, 20);
+  // One run of four succeeds at generation 4: P = 0.25, R = ceil(ln 0.01 / ln 0.75) = 17,
+  // E = 20 · 5 · 17.
+  ASSERT_TRUE(c.effort.effort.has_value());
+  EXPECT_DOUBLE_EQ(*c.effort.effort, 20.0 * 5 * 17);
+  const ApproachStatistics& g = rows[1];
+  EXPECT_EQ(g.successes, 2);
+  // gt successes: run 1 crosses 100 at stage-2 generation 3 (10 + 100·3/3 = 110 > 100; at 2 it
+  // is 76.7), run 2 at generation 2 (125; at 1 it is 67.5); plus 3 stage-1 generations each:
+  // cumulative generations 6 and 5. P(5) = 1/3 → R = 12, I = 20·6·12 = 1440; P(6) = 2/3 → R = 5,
+  // I = 20·7·5 = 700.
+  ASSERT_TRUE(g.effort.effort.has_value());
+  EXPECT_DOUBLE_EQ(*g.effort.effort, 700.0);
+  EXPECT_EQ(g.effort.best_generation, 6);
+  EXPECT_EQ(g.effort.runs_needed, 5);
+}
+
+TEST_F(ReportTest, MarkdownAndCsvHoldTheValues) {
+  const Experiment ex = read_experiment(dir_);
+  ReportOptions o;
+  o.rendering = Rendering::ScriptsOnly;
+  const ReportResult r = write_report(ex, dir_ / "report", o);
+  EXPECT_EQ(r.finished_runs, 7);
+  EXPECT_EQ(r.unfinished_runs, 0);
+  const std::string md = slurp(r.markdown);
+  EXPECT_NE(md.find("| Statistic | canonical | gt |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Average fitness | 56.2 | 108.3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Median fitness | 50.0 | 110.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Runs with fitness > 100 | 1 (25.0%) | 2 (66.7%) |"), std::string::npos)
+      << md;
+  EXPECT_NE(
+      md.find("| Computational effort E (z = 99%) | 1700 (i = 4, R = 17) | 700 (i = 6, R = 5) |"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| *Paper: average* | 43 | 91.2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("All 7 runs finished."), std::string::npos);
+  // canonical {20, 40, 60, 105} against gt {90, 110, 125}: U = 1, exact p = 2 · 2/35.
+  EXPECT_NE(md.find("| canonical | gt | 4 | 3 | 1.0 | 11.0 | — | 0.1143 | exact |"),
+            std::string::npos)
+      << md;
+
+  const std::string csv = slurp(dir_ / "report" / "table2.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "approach,total_runs,finished_runs,average,median,std,min,max,runs_above_threshold,"
+            "percent_above_threshold,population,effort,effort_generation,effort_runs_needed");
+  EXPECT_NE(csv.find("\ncanonical,4,4,56.25,50,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",20,1700,4,17\n"), std::string::npos) << csv;
+  const std::string mw = slurp(dir_ / "report" / "mann_whitney.csv");
+  EXPECT_NE(mw.find("canonical,gt,4,3,1,11,0,0.11428571428571"), std::string::npos) << mw;
+  for (const char* f : {"runs.csv", "effort.csv", "fig5.gp", "fig5_stage2_canonical.dat",
+                        "fig5_stage1_gt.dat", "fig5_stage2_gt.dat"})
+    EXPECT_TRUE(fs::exists(dir_ / "report" / f)) << f;
+  EXPECT_FALSE(fs::exists(dir_ / "report" / "fig5_stage1_canonical.dat"));
+}
+
+TEST_F(ReportTest, Figure5DataHoldsEveryRunAndTheMean) {
+  const Experiment ex = read_experiment(dir_);
+  write_figure5(ex, dir_ / "report", Rendering::ScriptsOnly);
+  std::istringstream data(slurp(dir_ / "report" / "fig5_stage2_gt.dat"));
+  std::string header, line;
+  std::getline(data, header);
+  EXPECT_EQ(header, "# generation mean_of_finished finished:3 unfinished:0");
+  std::vector<std::string> lines;
+  while (std::getline(data, line))
+    lines.push_back(line);
+  ASSERT_EQ(lines.size(), 4u);
+  // Generation 3: runs 0 and 1 at their last value, run 2 (ended at generation 2) carried
+  // forward in the mean but not drawn: mean (90 + 110 + 125) / 3.
+  EXPECT_EQ(lines[3], "3 108.333 90 110 NaN");
+  EXPECT_EQ(lines[0], "0 10 10 10 10");
+}
+
+TEST_F(ReportTest, Figure5RendersAPngWithGnuplot) {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "gnuplot not installed";
+  const FigureResult f = write_figure5(read_experiment(dir_), dir_ / "report", Rendering::Render);
+  ASSERT_TRUE(f.rendered) << f.message;
+  const std::string png = slurp(f.png);
+  ASSERT_GT(png.size(), 1000u);
+  EXPECT_EQ(png.substr(1, 3), "PNG");
+}
+
+TEST_F(ReportTest, PartialExperimentIsSaidSoAndLeavesUnfinishedRunsOut) {
+  write_run(dir_, "gt", 3, 150, 2, 3, "running");
+  write_run(dir_, "gt", 4, 5, 1, 2, "stopped");
+  fs::create_directories(dir_ / "gt" / "run-05");  // started, nothing written yet
+  spit(dir_ / "canonical" / "run-04" / "summary.json", "{\"status\": \"finished\", \"best_");
+  const Experiment ex = read_experiment(dir_);
+  ReportOptions o;
+  o.rendering = Rendering::ScriptsOnly;
+  const ReportResult r = write_report(ex, dir_ / "report", o);
+  EXPECT_EQ(r.finished_runs, 7);
+  EXPECT_EQ(r.unfinished_runs, 4);
+  const std::string md = slurp(r.markdown);
+  EXPECT_NE(md.find("**Partial experiment: 7 of 11 runs finished.**"), std::string::npos) << md;
+  // The statistics are those of the finished runs alone.
+  EXPECT_NE(md.find("| Average fitness | 56.2 | 108.3 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Finished runs (of run folders) | 4 (of 5) | 3 (of 6) |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| gt | run-03 | running | 150.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| gt | run-04 | stopped | 5.0 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| gt | run-05 | no summary | — |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| canonical | run-04 | unreadable | — |"), std::string::npos) << md;
+  EXPECT_NE(md.find("summary.json:1: "), std::string::npos) << md;
+  // Unfinished runs are drawn (dashed) but stay out of the mean.
+  std::istringstream data(slurp(dir_ / "report" / "fig5_stage2_gt.dat"));
+  std::string header;
+  std::getline(data, header);
+  EXPECT_EQ(header, "# generation mean_of_finished finished:3 unfinished:2");
+  std::string first;
+  std::getline(data, first);
+  EXPECT_EQ(first, "0 10 10 10 10 10 5");
+  const std::string runs = slurp(dir_ / "report" / "runs.csv");
+  EXPECT_NE(runs.find("\ngt,03,running,0,150,"), std::string::npos) << runs;
+}
+
+TEST_F(ReportTest, ExperimentWithNoRunFoldersIsAnInputError) {
+  const fs::path empty = dir_ / "empty";
+  fs::create_directories(empty / "gt");
+  EXPECT_THROW(read_experiment(empty), InputError);
+  EXPECT_THROW(read_experiment(dir_ / "missing"), InputError);
+}
+
+TEST_F(ReportTest, PopulationOptionOverridesAndMissingPopulationIsSaid) {
+  fs::remove(dir_ / "gt" / "run-00" / "config.toml");
+  fs::remove(dir_ / "gt" / "run-01" / "config.toml");
+  fs::remove(dir_ / "gt" / "run-02" / "config.toml");
+  const Experiment ex = read_experiment(dir_);
+  const auto rows = table2(ex, {});
+  EXPECT_FALSE(rows[1].population.has_value());
+  EXPECT_FALSE(rows[1].effort.effort.has_value());
+  ReportOptions o;
+  o.population = 200;
+  const auto forced = table2(ex, o);
+  EXPECT_DOUBLE_EQ(*forced[1].effort.effort, 200.0 * 7 * 5);
+  EXPECT_NE(
+      table2_markdown(rows, {}).find("n/a (no population_size in config.toml; pass --population)"),
+      std::string::npos);
+}
+
+TEST_F(ReportTest, CommandLineWritesTheReport) {
+  const std::string cmd = std::string(SNAKEBOT_BINARY) + " report --no-render " + dir_.string() +
+                          " > " + (dir_ / "out.txt").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(dir_ / "out.txt");
+  EXPECT_TRUE(fs::exists(dir_ / "report" / "report.md"));
+  EXPECT_NE(slurp(dir_ / "out.txt").find("7 finished, 0 unfinished"), std::string::npos);
+  const std::string bad =
+      std::string(SNAKEBOT_BINARY) + " report " + (dir_ / "gt").string() + " > /dev/null 2>&1";
+  // A folder without run folders is bad input: exit code 2.
+  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
+}
+
+}  // namespace
+}  // namespace snakebot::report
