@@ -1,0 +1,182 @@
+#!/usr/bin/env bash
+# A real single-node Slurm cluster (munged, slurmctld, slurmd) started as root without systemd in
+# a scratch folder, for tests and CI; the steps and pitfalls are ../shared/notes/slurm-single-node.md.
+#
+# Sourced by the tests:   source tests/slurm/slurm_cluster.sh
+#   slurm_cluster_install       install the Slurm packages (exit 77 = skip if that is impossible)
+#   slurm_cluster_start DIR     start the daemons with their state in DIR; waits until the node is idle
+#   slurm_cluster_stop          stop what slurm_cluster_start started, by PID, waiting for each
+#   slurm_wait_job ID TIMEOUT_S [STATE...]   poll until the job reaches a final state (or one of STATEs)
+#   slurm_job_field ID FIELD    one field of `scontrol show job` (JobState, ExitCode, Restarts ...)
+# Run directly for a manual cluster:  tests/slurm/slurm_cluster.sh start DIR | stop DIR
+#
+# Everything it starts is recorded in DIR/pids and stopped by PID; a munged that was already
+# running is used and left alone.
+
+SLURM_CLUSTER_SKIP=77
+_slurm_here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+_slurm_root="$(cd "$_slurm_here/../.." && pwd)"
+
+_slurm_log() { echo "slurm_cluster: $*" >&2; }
+
+# Installs slurmctld, slurmd, slurm-client and munge through the project's installer. Returns
+# $SLURM_CLUSTER_SKIP (77) with a message when they cannot be installed here (not root and no
+# sudo, no package source); other failures are failures.
+slurm_cluster_install() {
+  if command -v slurmctld >/dev/null && command -v slurmd >/dev/null && command -v sbatch >/dev/null &&
+    command -v munged >/dev/null; then
+    return 0
+  fi
+  if [ "$(id -u)" -ne 0 ] && ! sudo -n true 2>/dev/null; then
+    _slurm_log "SKIP: Slurm is not installed and this user can neither be root nor use sudo"
+    return $SLURM_CLUSTER_SKIP
+  fi
+  if ! "$_slurm_root/scripts/install-deps.sh" slurmctld slurmd slurm-client munge; then
+    _slurm_log "SKIP: the Slurm packages (slurmctld slurmd slurm-client munge) cannot be installed here"
+    return $SLURM_CLUSTER_SKIP
+  fi
+}
+
+# Waits until "$@" succeeds, every 0.1 s, at most $1 seconds (the first argument).
+_slurm_until() {
+  local limit=$1
+  shift
+  local deadline=$((SECONDS + limit))
+  until "$@" >/dev/null 2>&1; do
+    [ $SECONDS -lt $deadline ] || return 1
+    sleep 0.1
+  done
+}
+
+_slurm_node_idle() { [ "$(sinfo -h -N -o %T 2>/dev/null | head -n1)" = "idle" ]; }
+
+slurm_cluster_start() {
+  local dir=$1
+  [ "$(id -u)" -eq 0 ] || { _slurm_log "the daemons need root"; return 1; }
+  mkdir -p "$dir"/{state,spool,log}
+  dir="$(cd "$dir" && pwd)"
+  SLURM_CLUSTER_DIR=$dir
+  : >"$dir/pids"
+
+  # munge: a key (owned munge:munge, 0400), its run folder, the daemon as user munge.
+  if [ ! -s /etc/munge/munge.key ]; then
+    mungekey --create --keyfile=/etc/munge/munge.key
+  fi
+  chown munge:munge /etc/munge/munge.key
+  chmod 0400 /etc/munge/munge.key
+  install -d -o munge -g munge -m 0755 /run/munge
+  if ! munge -n 2>/dev/null | unmunge >/dev/null 2>&1; then
+    setpriv --reuid=munge --regid=munge --init-groups /usr/sbin/munged || {
+      _slurm_log "munged did not start"
+      return 1
+    }
+    _slurm_until 10 test -s /run/munge/munged.pid || { _slurm_log "munged wrote no PID file"; return 1; }
+    echo "munged $(cat /run/munge/munged.pid)" >>"$dir/pids"
+    _slurm_until 10 bash -c 'munge -n | unmunge' || { _slurm_log "munge -n | unmunge fails"; return 1; }
+  fi
+
+  # slurm.conf: the keys of the notes; ports away from the defaults so that a real cluster's
+  # daemons on this machine are not disturbed.
+  local node
+  node="$(slurmd -C | head -n1)"
+  cat >"$dir/slurm.conf" <<CONF
+ClusterName=snakebot-test
+SlurmctldHost=$(hostname -s)(127.0.0.1)
+SlurmctldPort=${SLURM_TEST_CTLD_PORT:-16817}
+SlurmdPort=${SLURM_TEST_SLURMD_PORT:-16818}
+SlurmUser=root
+SlurmdUser=root
+AuthType=auth/munge
+CredType=cred/munge
+MpiDefault=pmix
+ProctrackType=proctrack/linuxproc
+TaskPlugin=task/none
+SelectType=select/cons_tres
+SelectTypeParameters=CR_Core
+SchedulerType=sched/backfill
+JobAcctGatherType=jobacct_gather/none
+AccountingStorageType=accounting_storage/none
+JobCompType=jobcomp/none
+MailProg=/bin/true
+StateSaveLocation=$dir/state
+SlurmdSpoolDir=$dir/spool
+SlurmctldPidFile=$dir/slurmctld.pid
+SlurmdPidFile=$dir/slurmd.pid
+SlurmctldLogFile=$dir/log/slurmctld.log
+SlurmdLogFile=$dir/log/slurmd.log
+ReturnToService=2
+KillWait=30
+MinJobAge=300
+InactiveLimit=0
+$node NodeAddr=127.0.0.1 State=UNKNOWN
+PartitionName=debug Nodes=ALL Default=YES MaxTime=INFINITE State=UP
+CONF
+  export SLURM_CONF="$dir/slurm.conf"
+
+  slurmctld -D -c -i -f "$SLURM_CONF" >"$dir/log/slurmctld.out" 2>&1 &
+  echo "slurmctld $!" >>"$dir/pids"
+  slurmd -D -f "$SLURM_CONF" >"$dir/log/slurmd.out" 2>&1 &
+  echo "slurmd $!" >>"$dir/pids"
+  if ! _slurm_until 30 _slurm_node_idle; then
+    _slurm_log "the node did not become idle within 30 s; logs in $dir/log:"
+    tail -n 20 "$dir"/log/*.log "$dir"/log/*.out >&2 || true
+    return 1
+  fi
+}
+
+# Stops the daemons in the reverse order of their start (slurmd, slurmctld, munged), each by its
+# PID, waiting up to 15 s for it to exit before a SIGKILL.
+slurm_cluster_stop() {
+  local dir=${1:-${SLURM_CLUSTER_DIR:-}}
+  [ -n "$dir" ] && [ -f "$dir/pids" ] || return 0
+  local name pid
+  while read -r name pid; do
+    [ -n "$pid" ] || continue
+    if kill -0 "$pid" 2>/dev/null; then
+      kill -TERM "$pid" 2>/dev/null || true
+      _slurm_until 15 bash -c "! kill -0 $pid" || { _slurm_log "$name ($pid) ignored TERM; killing"; kill -KILL "$pid" 2>/dev/null || true; }
+    fi
+  done < <(tac "$dir/pids")
+  : >"$dir/pids"
+}
+
+slurm_job_field() {
+  scontrol show job "$1" 2>/dev/null | tr ' ' '\n' | sed -n "s/^$2=//p" | head -n1
+}
+
+# Polls every 0.5 s until the job is in a final state (or in one of the given states); prints the
+# state. Returns 1 on timeout.
+slurm_wait_job() {
+  local id=$1 limit=$2
+  shift 2
+  local wanted=" $* " deadline=$((SECONDS + limit)) state
+  while [ $SECONDS -lt $deadline ]; do
+    state="$(slurm_job_field "$id" JobState)"
+    case "$state" in
+      COMPLETED | FAILED | CANCELLED | TIMEOUT | NODE_FAIL | PREEMPTED | OUT_OF_MEMORY | BOOT_FAIL | DEADLINE)
+        echo "$state"
+        return 0
+        ;;
+    esac
+    if [ -n "$state" ] && [[ $wanted == *" $state "* ]]; then
+      echo "$state"
+      return 0
+    fi
+    sleep 0.5
+  done
+  echo "${state:-UNKNOWN}"
+  return 1
+}
+
+if [ "${BASH_SOURCE[0]}" = "$0" ]; then
+  set -euo pipefail
+  case "${1:-}" in
+    start)
+      slurm_cluster_install
+      slurm_cluster_start "${2:?usage: $0 start DIR}"
+      echo "export SLURM_CONF=$SLURM_CONF"
+      ;;
+    stop) slurm_cluster_stop "${2:?usage: $0 stop DIR}" ;;
+    *) echo "usage: $0 start DIR | stop DIR" >&2; exit 2 ;;
+  esac
+fi
