@@ -37,3 +37,13 @@ function(snakebot_add_mpi_test name src ranks)
 endfunction()
 
 snakebot_add_mpi_test(mpi_roundtrip_test mpi/roundtrip_test.cpp 2)
+
+# Real Slurm tests (tests/slurm/): each starts a single-node cluster (munged, slurmctld, slurmd) in a
+# scratch folder and stops it by PID. They skip (exit 77) only where Slurm cannot be installed.
+# One at a time: they share the cluster's ports.
+foreach(slurm_test run_mpi_job sbatch_scripts)
+  add_test(NAME slurm_${slurm_test}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/${slurm_test}_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(slurm_${slurm_test} PROPERTIES LABELS slurm TIMEOUT 240 SKIP_RETURN_CODE 77
+    RESOURCE_LOCK slurm_cluster ENVIRONMENT "${SNAKEBOT_MPI_ENV}")
+endforeach()

@@ -16,8 +16,17 @@ start=$SECONDS
 slurm_cluster_install || exit $?
 scratch=$(mktemp -d /tmp/snakebot-slurm-test.XXXXXX)
 cleanup() {
-  slurm_cluster_stop "$scratch"
+  local pids pid
+  pids=$(awk '{print $2}' "$scratch/cluster/pids" 2>/dev/null)
+  slurm_cluster_stop "$scratch/cluster"
+  for pid in $pids; do
+    if _slurm_alive "$pid"; then
+      echo "FAIL: daemon $pid is still running after the teardown"
+      failed=1
+    fi
+  done
   if [ "${failed:-0}" -eq 0 ]; then rm -rf "$scratch"; else echo "kept $scratch for inspection"; fi
+  exit "${failed:-1}"
 }
 trap cleanup EXIT
 failed=0

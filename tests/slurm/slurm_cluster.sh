@@ -20,16 +20,17 @@ _slurm_root="$(cd "$_slurm_here/../.." && pwd)"
 _slurm_log() { echo "slurm_cluster: $*" >&2; }
 
 # Installs slurmctld, slurmd, slurm-client and munge through the project's installer. Returns
-# $SLURM_CLUSTER_SKIP (77) with a message when they cannot be installed here (not root and no
-# sudo, no package source); other failures are failures.
+# $SLURM_CLUSTER_SKIP (77) with a message when they cannot be installed here (not root, no
+# package source); once installed, a cluster that does not start is a failure.
 slurm_cluster_install() {
+  # The daemons of this cluster run as root (SlurmUser=root), as apt does.
+  if [ "$(id -u)" -ne 0 ]; then
+    _slurm_log "SKIP: a test Slurm cluster needs root (to install Slurm and start munged, slurmctld, slurmd)"
+    return $SLURM_CLUSTER_SKIP
+  fi
   if command -v slurmctld >/dev/null && command -v slurmd >/dev/null && command -v sbatch >/dev/null &&
     command -v munged >/dev/null; then
     return 0
-  fi
-  if [ "$(id -u)" -ne 0 ] && ! sudo -n true 2>/dev/null; then
-    _slurm_log "SKIP: Slurm is not installed and this user can neither be root nor use sudo"
-    return $SLURM_CLUSTER_SKIP
   fi
   if ! "$_slurm_root/scripts/install-deps.sh" slurmctld slurmd slurm-client munge; then
     _slurm_log "SKIP: the Slurm packages (slurmctld slurmd slurm-client munge) cannot be installed here"
@@ -128,16 +129,30 @@ CONF
 # PID, waiting up to 15 s for it to exit before a SIGKILL.
 slurm_cluster_stop() {
   local dir=${1:-${SLURM_CLUSTER_DIR:-}}
-  [ -n "$dir" ] && [ -f "$dir/pids" ] || return 0
+  if [ -z "$dir" ] || [ ! -f "$dir/pids" ]; then
+    _slurm_log "nothing to stop: no ${dir:-DIR}/pids"
+    return 0
+  fi
   local name pid
   while read -r name pid; do
     [ -n "$pid" ] || continue
-    if kill -0 "$pid" 2>/dev/null; then
+    if _slurm_alive "$pid"; then
       kill -TERM "$pid" 2>/dev/null || true
-      _slurm_until 15 bash -c "! kill -0 $pid" || { _slurm_log "$name ($pid) ignored TERM; killing"; kill -KILL "$pid" 2>/dev/null || true; }
+      _slurm_until 15 bash -c "$(declare -f _slurm_alive); ! _slurm_alive $pid" || {
+        _slurm_log "$name ($pid) ignored TERM for 15 s; killing it"
+        kill -KILL "$pid" 2>/dev/null || true
+      }
     fi
   done < <(tac "$dir/pids")
   : >"$dir/pids"
+}
+
+# A process that exists and is not a zombie (a daemonised munged may stay one until reaped).
+_slurm_alive() {
+  [ -r "/proc/$1/stat" ] || return 1
+  local state
+  state=$(sed 's/.*) \([A-Z]\).*/\1/' "/proc/$1/stat" 2>/dev/null)
+  [ -n "$state" ] && [ "$state" != Z ] && [ "$state" != X ]
 }
 
 slurm_job_field() {

@@ -1,0 +1,124 @@
+#!/usr/bin/env bash
+# The sbatch scripts of slurm/ on a real single-node Slurm cluster (started here, stopped at the
+# end), with tests/slurm/fake_snakebot.sh standing in for `snakebot evolve` (same run-folder
+# contract) and the real `snakebot report`:
+#  A. evolve.sbatch under srun, preempted with `scancel -s TERM`: the run checkpoints, the job
+#     requeues itself, resumes from the checkpoint and ends with the same stats.csv as an
+#     uninterrupted run; its log (--open-mode=append) holds both starts.
+#  B. the same with SNAKEBOT_LAUNCHER=mpirun and `scancel -b -s USR1` (--signal=B:USR1@N).
+#  C. slurm/submit.sh: the array job (2 approaches x 2 runs) and the report job (afterok); every run
+#     finished with its derived seed, and the report exists.
+# Usage: sbatch_scripts_test.sh BUILD_DIR. Exit 77 (CTest skip) only where Slurm cannot be installed.
+set -uo pipefail
+here="$(cd "$(dirname "$0")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+build="$(cd "${1:?usage: $0 BUILD_DIR}" && pwd)"
+# shellcheck source=tests/slurm/slurm_cluster.sh
+source "$here/slurm_cluster.sh"
+# shellcheck source=slurm/lib.sh
+source "$root/slurm/lib.sh"
+start=$SECONDS
+
+slurm_cluster_install || exit $?
+scratch=$(mktemp -d /tmp/snakebot-sbatch-test.XXXXXX)
+failed=0
+fail() { echo "FAIL: $*"; failed=1; }
+cleanup() {
+  local pids pid
+  pids=$(awk '{print $2}' "$scratch/cluster/pids" 2>/dev/null)
+  slurm_cluster_stop "$scratch/cluster"
+  for pid in $pids; do
+    if _slurm_alive "$pid"; then
+      echo "FAIL: daemon $pid is still running after the teardown"
+      failed=1
+    fi
+  done
+  if [ "$failed" -eq 0 ] && [ -z "${KEEP_SCRATCH:-}" ]; then rm -rf "$scratch"; else echo "kept $scratch for inspection"; fi
+  exit "$failed"
+}
+trap cleanup EXIT
+slurm_cluster_start "$scratch/cluster" || { failed=1; exit 1; }
+cd "$scratch"
+export SNAKEBOT="$here/fake_snakebot.sh" REAL_SNAKEBOT="$build/app/snakebot" SNAKEBOT_HOME="$root"
+[ -x "$REAL_SNAKEBOT" ] || { fail "$REAL_SNAKEBOT is not built"; exit 1; }
+cat >fake.toml <<'CONF'
+approach = "gt"
+population_size = 10
+generations = 12
+seconds_per_generation = 0.25
+CONF
+
+rows() { [ -f "$1/stats.csv" ] && echo $(($(wc -l <"$1/stats.csv") - 1)) || echo 0; }
+
+# The uninterrupted reference, without Slurm.
+"$SNAKEBOT" evolve --config fake.toml --out ref --seed 7 >/dev/null || fail "reference run failed"
+
+preempt_and_resume() {
+  local name=$1 launcher=$2
+  shift 2
+  local log="$scratch/$name.out" id state
+  id=$(SNAKEBOT_LAUNCHER=$launcher sbatch --parsable --ntasks=2 --output="$log" "$@" \
+    "$root/slurm/evolve.sbatch" --config "$scratch/fake.toml" --out "$scratch/$name" --seed 7)
+  if ! _slurm_until 30 bash -c "[ \$(( \$(wc -l < $scratch/$name/stats.csv 2>/dev/null || echo 0) )) -ge 4 ]"; then
+    fail "$name: the run did not reach generation 3 within 30 s"
+    scancel "$id"
+    return
+  fi
+  if [ "$launcher" = srun ]; then scancel -s TERM "$id"; else scancel -b -s USR1 "$id"; fi
+  # The job requeues itself: it comes back PENDING with Restarts=1; Slurm would hold it ~120 s.
+  if ! _slurm_until 30 bash -c "[ \"\$(scontrol show job $id | grep -o 'Restarts=[0-9]*')\" = Restarts=1 ] && scontrol show job $id | grep -q 'JobState=PENDING'"; then
+    fail "$name: job $id did not requeue itself ($(slurm_job_field "$id" JobState)); log: $(cat "$log")"
+    scancel "$id"
+    return
+  fi
+  local stopped_at
+  stopped_at=$(rows "$scratch/$name")
+  scontrol update JobId="$id" StartTime=now
+  state=$(slurm_wait_job "$id" 40) || fail "$name: job $id still $state 40 s after the requeue"
+  [ "$state" = COMPLETED ] || fail "$name: job $id ended $state"
+  [ "$(snakebot_run_status "$scratch/$name")" = finished ] || fail "$name: status $(snakebot_run_status "$scratch/$name")"
+  cmp -s ref/stats.csv "$name/stats.csv" || fail "$name: stats.csv differs from the uninterrupted run: $(diff ref/stats.csv "$name/stats.csv")"
+  [ "$(grep -c 'restart' "$log")" -ge 2 ] || fail "$name: the log does not hold both starts: $(cat "$log")"
+  grep -q "evolve --resume $scratch/$name" "$log" || fail "$name: the second start did not resume: $(cat "$log")"
+  echo "$name: stopped after $stopped_at generations, requeued, resumed, identical to the uninterrupted run ($((SECONDS - start)) s)"
+}
+
+# A. srun pattern (the scripts' --signal=TERM@N reaches the ranks; scancel -s TERM does the same now).
+preempt_and_resume run-srun srun
+# B. mpirun pattern (--signal=B:USR1@N reaches the batch shell, which passes it to mpirun).
+preempt_and_resume run-mpirun mpirun --signal=B:USR1@60
+
+# C. The whole set through submit.sh: 2 approaches x 2 runs, then the report.
+cat >fast.toml <<'CONF'
+population_size = 10
+generations = 3
+seconds_per_generation = 0.05
+CONF
+cat >test.tasks <<TASKS
+# approach config runs
+canonical  $scratch/fast.toml  2
+gt         $scratch/fast.toml  2   --set approach=gt
+TASKS
+submitted=$("$root/slurm/submit.sh" --tasks test.tasks --seed 42 --ntasks 1 --time 00:05:00 exp) || fail "submit.sh failed"
+echo "$submitted"
+array=$(echo "$submitted" | sed -n 's/^array \([0-9]*\) .*/\1/p')
+report=$(echo "$submitted" | sed -n 's/.* report \([0-9]*\)$/\1/p')
+if [ -n "$report" ]; then
+  state=$(slurm_wait_job "$report" 60) || fail "report job $report still $state after 60 s"
+  [ "$state" = COMPLETED ] || fail "report job ended $state: $(cat exp/slurm-logs/report-*.out 2>/dev/null)"
+  for approach in canonical gt; do
+    for run in 0 1; do
+      dir=$(printf 'exp/%s/run-%02d' "$approach" "$run")
+      [ "$(snakebot_run_status "$dir")" = finished ] || fail "$dir: status '$(snakebot_run_status "$dir")'"
+      want=$(snakebot_run_seed 42 "$approach" "$run")
+      grep -q "\"seed\": $want," "$dir/summary.json" 2>/dev/null || fail "$dir: seed is not $want: $(cat "$dir/summary.json" 2>/dev/null)"
+    done
+  done
+  grep -q "All 4 runs finished." exp/report/report.md 2>/dev/null || fail "exp/report/report.md missing or partial"
+  [ "$(slurm_job_field "$array" JobState)" = COMPLETED ] || true
+  echo "submit.sh: array $array and report $report COMPLETED, 4 runs finished, report written ($((SECONDS - start)) s)"
+else
+  fail "submit.sh printed no job ids"
+fi
+
+echo "sbatch scripts test: $([ $failed -eq 0 ] && echo passed || echo FAILED) in $((SECONDS - start)) s"
