@@ -9,6 +9,9 @@
 #  C. slurm/submit.sh: the array job (2 approaches x 2 runs) and the report job (afterok); every run
 #     finished with its derived seed, and the report exists.
 # Usage: sbatch_scripts_test.sh BUILD_DIR. Exit 77 (CTest skip) only where Slurm cannot be installed.
+# SLURM_TEST_MODE=real runs the same checks with the real `snakebot evolve` on configs/smoke.toml
+# and slurm/smoke.tasks (the smoke experiment on Slurm, once the evolution exists); the default,
+# fake, uses the stand-in.
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -39,28 +42,44 @@ cleanup() {
 trap cleanup EXIT
 slurm_cluster_start "$scratch/cluster" || { failed=1; exit 1; }
 cd "$scratch"
-export SNAKEBOT="$here/fake_snakebot.sh" REAL_SNAKEBOT="$build/app/snakebot" SNAKEBOT_HOME="$root"
+mode=${SLURM_TEST_MODE:-fake}
+export REAL_SNAKEBOT="$build/app/snakebot" SNAKEBOT_HOME="$root"
 [ -x "$REAL_SNAKEBOT" ] || { fail "$REAL_SNAKEBOT is not built"; exit 1; }
-cat >fake.toml <<'CONF'
+if [ "$mode" = real ]; then
+  export SNAKEBOT="$REAL_SNAKEBOT"
+  run_config="$root/configs/smoke.toml"
+  run_args=(--set approach=gt)
+else
+  export SNAKEBOT="$here/fake_snakebot.sh"
+  run_config="$scratch/fake.toml"
+  run_args=()
+  cat >fake.toml <<'CONF'
 approach = "gt"
 population_size = 10
 generations = 12
 seconds_per_generation = 0.25
 CONF
+fi
+
+# stats.csv without its wall_seconds column: what must be identical between two runs.
+stats_without_time() {
+  awk -F, 'NR == 1 {for (i = 1; i <= NF; i++) if ($i == "wall_seconds") skip = i}
+    {line = ""; for (i = 1; i <= NF; i++) if (i != skip) line = line (line == "" ? "" : ",") $i; print line}' "$1"
+}
 
 rows() { [ -f "$1/stats.csv" ] && echo $(($(wc -l <"$1/stats.csv") - 1)) || echo 0; }
 
 # The uninterrupted reference, without Slurm.
-"$SNAKEBOT" evolve --config fake.toml --out ref --seed 7 >/dev/null || fail "reference run failed"
+"$SNAKEBOT" evolve --config "$run_config" --out ref --seed 7 "${run_args[@]}" >/dev/null || fail "reference run failed"
 
 preempt_and_resume() {
   local name=$1 launcher=$2
   shift 2
   local log="$scratch/$name.out" id state
   id=$(SNAKEBOT_LAUNCHER=$launcher sbatch --parsable --ntasks=2 --output="$log" "$@" \
-    "$root/slurm/evolve.sbatch" --config "$scratch/fake.toml" --out "$scratch/$name" --seed 7)
+    "$root/slurm/evolve.sbatch" --config "$run_config" --out "$scratch/$name" --seed 7 "${run_args[@]}")
   if ! _slurm_until 30 bash -c "[ \$(( \$(wc -l < $scratch/$name/stats.csv 2>/dev/null || echo 0) )) -ge 4 ]"; then
-    fail "$name: the run did not reach generation 3 within 30 s"
+    fail "$name: the run did not reach generation 3 within 30 s (status '$(snakebot_run_status "$scratch/$name")')"
     scancel "$id"
     return
   fi
@@ -77,7 +96,13 @@ preempt_and_resume() {
   state=$(slurm_wait_job "$id" 40) || fail "$name: job $id still $state 40 s after the requeue"
   [ "$state" = COMPLETED ] || fail "$name: job $id ended $state"
   [ "$(snakebot_run_status "$scratch/$name")" = finished ] || fail "$name: status $(snakebot_run_status "$scratch/$name")"
-  cmp -s ref/stats.csv "$name/stats.csv" || fail "$name: stats.csv differs from the uninterrupted run: $(diff ref/stats.csv "$name/stats.csv")"
+  [ "$(snakebot_run_status "$scratch/$name")" = finished ] && [ "$stopped_at" -lt "$(rows ref)" ] ||
+    fail "$name: the run was not stopped before its end (stopped at $stopped_at of $(rows ref) generations)"
+  diff <(stats_without_time ref/stats.csv) <(stats_without_time "$name/stats.csv") >/dev/null ||
+    fail "$name: stats.csv differs from the uninterrupted run: $(diff <(stats_without_time ref/stats.csv) <(stats_without_time "$name/stats.csv"))"
+  if [ -f ref/best.xml ]; then
+    cmp -s ref/best.xml "$name/best.xml" || fail "$name: best.xml differs from the uninterrupted run"
+  fi
   [ "$(grep -c 'restart' "$log")" -ge 2 ] || fail "$name: the log does not hold both starts: $(cat "$log")"
   grep -q "evolve --resume $scratch/$name" "$log" || fail "$name: the second start did not resume: $(cat "$log")"
   echo "$name: stopped after $stopped_at generations, requeued, resumed, identical to the uninterrupted run ($((SECONDS - start)) s)"
@@ -88,35 +113,40 @@ preempt_and_resume run-srun srun
 # B. mpirun pattern (--signal=B:USR1@N reaches the batch shell, which passes it to mpirun).
 preempt_and_resume run-mpirun mpirun --signal=B:USR1@60
 
-# C. The whole set through submit.sh: 2 approaches x 2 runs, then the report.
-cat >fast.toml <<'CONF'
+# C. The whole set through submit.sh: 2 approaches x 2 runs (real: the smoke task list), then the report.
+if [ "$mode" = real ]; then
+  tasks="$root/slurm/smoke.tasks"
+else
+  cat >fast.toml <<'CONF'
 population_size = 10
 generations = 3
 seconds_per_generation = 0.05
 CONF
-cat >test.tasks <<TASKS
+  tasks=test.tasks
+  cat >test.tasks <<TASKS
 # approach config runs
 canonical  $scratch/fast.toml  2
 gt         $scratch/fast.toml  2   --set approach=gt
 TASKS
-submitted=$("$root/slurm/submit.sh" --tasks test.tasks --seed 42 --ntasks 1 --time 00:05:00 exp) || fail "submit.sh failed"
+fi
+submitted=$("$root/slurm/submit.sh" --tasks "$tasks" --seed 42 --ntasks 1 --time 00:05:00 exp) || fail "submit.sh failed"
 echo "$submitted"
 array=$(echo "$submitted" | sed -n 's/^array \([0-9]*\) .*/\1/p')
 report=$(echo "$submitted" | sed -n 's/.* report \([0-9]*\)$/\1/p')
 if [ -n "$report" ]; then
-  state=$(slurm_wait_job "$report" 60) || fail "report job $report still $state after 60 s"
+  state=$(slurm_wait_job "$report" "${SLURM_TEST_EXPERIMENT_TIMEOUT:-60}") || fail "report job $report still $state after the timeout"
   [ "$state" = COMPLETED ] || fail "report job ended $state: $(cat exp/slurm-logs/report-*.out 2>/dev/null)"
-  for approach in canonical gt; do
-    for run in 0 1; do
+  total=$(snakebot_task_count "$tasks")
+  while read -r approach runs; do
+    for ((run = 0; run < runs; run++)); do
       dir=$(printf 'exp/%s/run-%02d' "$approach" "$run")
       [ "$(snakebot_run_status "$dir")" = finished ] || fail "$dir: status '$(snakebot_run_status "$dir")'"
       want=$(snakebot_run_seed 42 "$approach" "$run")
       grep -q "\"seed\": $want," "$dir/summary.json" 2>/dev/null || fail "$dir: seed is not $want: $(cat "$dir/summary.json" 2>/dev/null)"
     done
-  done
-  grep -q "All 4 runs finished." exp/report/report.md 2>/dev/null || fail "exp/report/report.md missing or partial"
-  [ "$(slurm_job_field "$array" JobState)" = COMPLETED ] || true
-  echo "submit.sh: array $array and report $report COMPLETED, 4 runs finished, report written ($((SECONDS - start)) s)"
+  done < <(awk '{sub(/#.*/, "")} NF >= 3 {print $1, $3}' "$tasks")
+  grep -q "All $total runs finished." exp/report/report.md 2>/dev/null || fail "exp/report/report.md missing or partial"
+  echo "submit.sh: array $array and report $report COMPLETED, $total runs finished, report written ($((SECONDS - start)) s)"
 else
   fail "submit.sh printed no job ids"
 fi
