@@ -70,7 +70,7 @@ snakebot_run_status() {
 _snakebot_forward() {
   local sig=$1
   echo "snakebot-slurm: $(date -u +%FT%TZ) batch shell got SIG$sig; passing it to the run (pid ${_snakebot_child:-none})"
-  [ -n "${_snakebot_child:-}" ] && kill -s "$sig" "$_snakebot_child" 2>/dev/null || true
+  if [ -n "${_snakebot_child:-}" ]; then kill -s "$sig" "$_snakebot_child" 2>/dev/null || true; fi
 }
 
 # snakebot_slurm_run OUT_DIR EVOLVE_ARGS...

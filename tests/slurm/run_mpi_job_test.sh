@@ -15,6 +15,7 @@ start=$SECONDS
 
 slurm_cluster_install || exit $?
 scratch=$(mktemp -d /tmp/snakebot-slurm-test.XXXXXX)
+# shellcheck disable=SC2317  # called through the EXIT trap
 cleanup() {
   local pids pid
   pids=$(awk '{print $2}' "$scratch/cluster/pids" 2>/dev/null)

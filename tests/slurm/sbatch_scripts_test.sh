@@ -26,6 +26,7 @@ slurm_cluster_install || exit $?
 scratch=$(mktemp -d /tmp/snakebot-sbatch-test.XXXXXX)
 failed=0
 fail() { echo "FAIL: $*"; failed=1; }
+# shellcheck disable=SC2317  # called through the EXIT trap
 cleanup() {
   local pids pid
   pids=$(awk '{print $2}' "$scratch/cluster/pids" 2>/dev/null)
@@ -96,8 +97,9 @@ preempt_and_resume() {
   state=$(slurm_wait_job "$id" 40) || fail "$name: job $id still $state 40 s after the requeue"
   [ "$state" = COMPLETED ] || fail "$name: job $id ended $state"
   [ "$(snakebot_run_status "$scratch/$name")" = finished ] || fail "$name: status $(snakebot_run_status "$scratch/$name")"
-  [ "$(snakebot_run_status "$scratch/$name")" = finished ] && [ "$stopped_at" -lt "$(rows ref)" ] ||
+  if [ "$stopped_at" -ge "$(rows ref)" ]; then
     fail "$name: the run was not stopped before its end (stopped at $stopped_at of $(rows ref) generations)"
+  fi
   diff <(stats_without_time ref/stats.csv) <(stats_without_time "$name/stats.csv") >/dev/null ||
     fail "$name: stats.csv differs from the uninterrupted run: $(diff <(stats_without_time ref/stats.csv) <(stats_without_time "$name/stats.csv"))"
   if [ -f ref/best.xml ]; then
