@@ -3,9 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
+#include <sstream>
 
 #include "common/errors.hpp"
+#include "report/eq1.hpp"
 
 namespace snakebot::report {
 
@@ -406,6 +409,89 @@ FigureResult write_figure5(const Experiment& ex, const fs::path& out_dir, Render
   return render_gnuplot(script, out_dir / "fig5.png", rendering);
 }
 
+namespace {
+
+std::string read_file_or(const fs::path& p, const std::string& fallback) {
+  std::ifstream in(p);
+  if (!in) return fallback;
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// "horizontal: 0.45 · sin(ID + time + 1.5)" for each tree with an Eq. 1 part.
+std::string eq1_text(const Genome& g) {
+  std::string out;
+  for (const auto& [name, tree] :
+       {std::pair("horizontal", &g.horizontal), std::pair("vertical", &g.vertical)}) {
+    const auto m = find_eq1(*tree);
+    if (!m) continue;
+    out += (out.empty() ? "" : "; ") + std::string(name) + ": " + fmt("%.4g", m->c1) +
+           " · sin(ID + time + " + fmt("%.4g", m->c2) + ")";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string best_genomes_markdown(const Experiment& ex, const std::vector<BestOfRun>& genomes,
+                                  const ReportOptions& options) {
+  std::string md;
+  for (const ApproachRuns& a : ex.approaches) {
+    const RunRecord* best = nullptr;
+    for (const RunRecord& r : a.runs)
+      if (r.finished() && (!best || r.summary.best_fitness > best->summary.best_fitness)) best = &r;
+    md += "### " + a.name + "\n\n";
+    if (!best) {
+      md += "No finished run.\n\n";
+      continue;
+    }
+    char name[32];
+    std::snprintf(name, sizeof name, "run-%02d", best->index);
+    md += std::string("Best finished run: ") + name + ", fitness " +
+          fmt("%.1f", best->summary.best_fitness) + " (`" + (best->dir / "best.xml").string() +
+          "`).\n\n";
+    std::string infix = read_file_or(best->dir / "best.txt", "(no best.txt)\n");
+    if (!infix.empty() && infix.back() != '\n') infix += '\n';
+    md += "```\n" + infix + "```\n\n";
+    // The Eq. 1 check needs the genomes themselves.
+    int checked = 0, with_eq1 = 0, successful = 0, successful_with_eq1 = 0;
+    std::string best_eq1;
+    bool best_checked = false;
+    for (const BestOfRun& g : genomes) {
+      if (g.approach != a.name) continue;
+      const RunRecord* run = nullptr;
+      for (const RunRecord& r : a.runs)
+        if (r.index == g.run && r.finished()) run = &r;
+      if (!run) continue;
+      const std::string eq1 = eq1_text(g.genome);
+      ++checked;
+      with_eq1 += eq1.empty() ? 0 : 1;
+      if (run->summary.best_fitness > options.success_threshold) {
+        ++successful;
+        successful_with_eq1 += eq1.empty() ? 0 : 1;
+      }
+      if (run == best) {
+        best_checked = true;
+        best_eq1 = eq1;
+      }
+    }
+    if (checked == 0) {
+      md += "Eq. 1 form: not checked (no genome read).\n\n";
+      continue;
+    }
+    if (best_checked && best_eq1.empty())
+      md += "This genome has no part of the Eq. 1 form C1 · sin(ID + time + C2).\n\n";
+    else if (best_checked)
+      md += "This genome has a part of the Eq. 1 form: " + best_eq1 + ".\n\n";
+    md += "Genomes with an Eq. 1 part: " + std::to_string(with_eq1) + " of " +
+          std::to_string(checked) + " finished runs; " + std::to_string(successful_with_eq1) +
+          " of " + std::to_string(successful) + " successful (fitness > " +
+          fmt("%g", options.success_threshold) + ") runs.\n\n";
+  }
+  return md;
+}
+
 ReportResult write_report(const Experiment& ex, const fs::path& out_dir,
                           const ReportOptions& options, const ReportExtras& extras) {
   fs::create_directories(out_dir);
@@ -496,6 +582,9 @@ ReportResult write_report(const Experiment& ex, const fs::path& out_dir,
       "the mean over finished runs (a run that stopped early at the target keeps its last value); "
       "dashed: unfinished runs. Data: `fig5_stage<S>_<approach>.dat` (generation, mean, one "
       "column per run), script `fig5.gp`.\n\n";
+
+  md += "## Best genomes\n\n";
+  md += best_genomes_markdown(ex, extras.best_genomes, options);
 
   md += "## Figure 6: trajectory of a best-of-run bot\n\n";
   if (extras.figure6.empty()) {

@@ -64,6 +64,8 @@ FigureResult write_figure5(const Experiment& ex, const std::filesystem::path& ou
 
 // What the simulation-backed parts add to a report (filled by the caller that can simulate).
 struct ReportExtras {
+  // The best genomes of finished runs (read from their best.xml), for the Eq. 1 check.
+  std::vector<BestOfRun> best_genomes;
   std::optional<std::vector<RobustnessRow>> robustness;  // per approach
   std::string robustness_note;                           // how it was computed (maps, seeds)
   std::vector<FigureResult> figure6;                     // one per approach shown
@@ -76,7 +78,13 @@ struct ReportResult {
   FigureResult figure5;
 };
 
-// Reads nothing: writes the whole report of `ex` into `out_dir` (created if needed).
+// The "Best genomes" section: per approach the best finished run's best.txt (its simplified
+// infix form) and, for the genomes in `genomes`, whether a tree has a part of the Eq. 1 form.
+std::string best_genomes_markdown(const Experiment& ex, const std::vector<BestOfRun>& genomes,
+                                  const ReportOptions& options);
+
+// Reads only the runs' best.txt: writes the whole report of `ex` into `out_dir` (created if
+// needed).
 ReportResult write_report(const Experiment& ex, const std::filesystem::path& out_dir,
                           const ReportOptions& options, const ReportExtras& extras = {});
 

@@ -216,6 +216,50 @@ TEST_F(ReportTest, PartialExperimentIsSaidSoAndLeavesUnfinishedRunsOut) {
   EXPECT_NE(runs.find("\ngt,03,running,0,150,"), std::string::npos) << runs;
 }
 
+TEST_F(ReportTest, BestGenomesShowInfixAndTheEq1Check) {
+  spit(dir_ / "gt" / "run-02" / "best.txt",
+       "horizontal: 0.45 * sin(segment_id + time + 1.5)\nvertical: adf");
+  const Experiment ex = read_experiment(dir_);
+  // Without genomes: the infix text and "not checked".
+  std::string md = best_genomes_markdown(ex, {}, {});
+  EXPECT_NE(md.find("### gt\n\nBest finished run: run-02, fitness 125.0"), std::string::npos) << md;
+  EXPECT_NE(md.find("```\nhorizontal: 0.45 * sin(segment_id + time + 1.5)\nvertical: adf\n```"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("### canonical\n\nBest finished run: run-03, fitness 105.0"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("(no best.txt)"), std::string::npos) << md;
+  EXPECT_NE(md.find("Eq. 1 form: not checked (no genome read)."), std::string::npos) << md;
+
+  // With genomes: gt run-02 has C1 · sin(ID + time + C2) in its horizontal tree, run-01 not.
+  const auto n = [](Symbol s, double v = 0.0) { return Node{s, v}; };
+  std::vector<BestOfRun> genomes(3);
+  genomes[0] = {"gt", 2, {}};
+  genomes[0].genome.horizontal.nodes = {n(Symbol::Mul),  n(Symbol::Constant, 0.45), n(Symbol::Sin),
+                                        n(Symbol::Add),  n(Symbol::SegmentId),      n(Symbol::Add),
+                                        n(Symbol::Time), n(Symbol::Constant, 1.5)};
+  genomes[0].genome.vertical.nodes = {n(Symbol::Adf)};
+  genomes[1] = {"gt", 1, {}};
+  genomes[1].genome.horizontal.nodes = {n(Symbol::Sin), n(Symbol::Time)};
+  genomes[1].genome.vertical.nodes = {n(Symbol::Adf)};
+  genomes[2] = {"canonical", 0, {}};
+  genomes[2].genome.horizontal.nodes = {n(Symbol::Lrf)};
+  genomes[2].genome.vertical.nodes = {n(Symbol::Lrf)};
+  md = best_genomes_markdown(ex, genomes, {});
+  EXPECT_NE(
+      md.find("This genome has a part of the Eq. 1 form: horizontal: 0.45 · sin(ID + time + 1.5)."),
+      std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Genomes with an Eq. 1 part: 1 of 2 finished runs; 1 of 2 successful (fitness "
+                    "> 100) runs."),
+            std::string::npos)
+      << md;
+  // canonical's best run (03) was not supplied; its run-00 was.
+  EXPECT_NE(md.find("Genomes with an Eq. 1 part: 0 of 1 finished runs; 0 of 0 successful"),
+            std::string::npos)
+      << md;
+}
+
 TEST_F(ReportTest, ExperimentWithNoRunFoldersIsAnInputError) {
   const fs::path empty = dir_ / "empty";
   fs::create_directories(empty / "gt");
