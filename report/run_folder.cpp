@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <charconv>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include "common/config_reader.hpp"
@@ -167,6 +166,19 @@ std::optional<int> find_population(const toml::table& table) {
     if (const toml::table* sub = node.as_table())
       if (const auto found = find_population(*sub)) return found;
   return std::nullopt;
+}
+
+// NN of a folder named "run-NN" (digits only), else empty.
+std::optional<int> run_index(const std::string& name) {
+  constexpr std::string_view prefix = "run-";
+  if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0)
+    return std::nullopt;
+  int value = 0;
+  const char* first = name.data() + prefix.size();
+  const char* last = name.data() + name.size();
+  const auto [p, ec] = std::from_chars(first, last, value);
+  if (ec != std::errc() || p != last || *first == '-' || *first == '+') return std::nullopt;
+  return value;
 }
 
 int approach_rank(const std::string& name) {
@@ -345,15 +357,13 @@ Experiment read_experiment(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw InputError(dir.string() + ": not a directory");
   Experiment ex;
   ex.dir = dir;
-  const std::regex run_name("run-([0-9]+)");
   for (const auto& entry : fs::directory_iterator(dir)) {
     if (!entry.is_directory() || entry.path().filename() == "report") continue;
     ApproachRuns approach{entry.path().filename().string(), {}};
     for (const auto& run : fs::directory_iterator(entry.path())) {
-      std::smatch m;
-      const std::string name = run.path().filename().string();
-      if (!run.is_directory() || !std::regex_match(name, m, run_name)) continue;
-      approach.runs.push_back(read_run_folder(run.path(), approach.name, std::stoi(m[1].str())));
+      const auto index = run_index(run.path().filename().string());
+      if (!run.is_directory() || !index) continue;
+      approach.runs.push_back(read_run_folder(run.path(), approach.name, *index));
     }
     if (approach.runs.empty()) continue;
     std::sort(approach.runs.begin(), approach.runs.end(),

@@ -186,6 +186,8 @@ TEST_F(ReportTest, PartialExperimentIsSaidSoAndLeavesUnfinishedRunsOut) {
   write_run(dir_, "gt", 3, 150, 2, 3, "running");
   write_run(dir_, "gt", 4, 5, 1, 2, "stopped");
   fs::create_directories(dir_ / "gt" / "run-05");  // started, nothing written yet
+  fs::create_directories(dir_ / "gt" / "run-x1");  // not a run folder: ignored
+  fs::create_directories(dir_ / "gt" / "run-");
   spit(dir_ / "canonical" / "run-04" / "summary.json", "{\"status\": \"finished\", \"best_");
   const Experiment ex = read_experiment(dir_);
   ReportOptions o;
