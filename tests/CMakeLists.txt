@@ -25,18 +25,23 @@ snakebot_add_unit_tests(worker_tests worker snakebot_worker)
 snakebot_add_unit_tests(master_tests master snakebot_master)
 snakebot_add_unit_tests(report_tests report snakebot_report)
 
-# Multi-rank tests: each file in tests/mpi is one program run under mpiexec with a fixed rank count.
-function(snakebot_add_mpi_test name src ranks)
+# Multi-rank tests: each file in tests/mpi is one program, run under mpiexec once per rank count.
+function(snakebot_add_mpi_test name src)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE snakebot_master snakebot_worker GTest::gtest)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   snakebot_target_options(${name})
-  add_test(NAME ${name}_np${ranks}
-    COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
-            ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${name}> ${MPIEXEC_POSTFLAGS})
-  set_tests_properties(${name}_np${ranks} PROPERTIES ENVIRONMENT "${SNAKEBOT_MPI_ENV}" TIMEOUT 120 LABELS mpi)
+  foreach(ranks ${ARGN})
+    add_test(NAME ${name}_np${ranks}
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${ranks} --oversubscribe
+              ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${name}> ${MPIEXEC_POSTFLAGS})
+    set_tests_properties(${name}_np${ranks} PROPERTIES ENVIRONMENT "${SNAKEBOT_MPI_ENV}"
+      TIMEOUT 120 LABELS mpi)
+  endforeach()
 endfunction()
 
 snakebot_add_mpi_test(mpi_roundtrip_test mpi/roundtrip_test.cpp 2)
+snakebot_add_mpi_test(mpi_dispatch_test mpi/dispatch_test.cpp 2 4)
 
 # Real Slurm tests (tests/slurm/): each starts a single-node cluster (munged, slurmctld, slurmd) in a
 # scratch folder and stops it by PID. They skip (exit 77) only where Slurm cannot be installed.
