@@ -1,4 +1,5 @@
 // `snakebot report DIR`: the experiment report (Table 2, Figure 5, ...) into DIR/report/.
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -6,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "report/report.hpp"
+#include "report/simulation.hpp"
 
 namespace snakebot::app {
 
@@ -18,6 +20,9 @@ struct ReportArgs {
   double threshold = 100.0;
   double z = 0.99;
   bool no_render = false;
+  int robustness = 5;
+  std::uint64_t report_seed = 1;
+  bool no_figure6 = false;
 };
 
 }  // namespace
@@ -38,6 +43,14 @@ void add_report_command(CLI::App& app, CommandRun& run) {
       ->check(CLI::Range(0.01, 0.9999))
       ->capture_default_str();
   cmd->add_flag("--no-render", args->no_render, "Write data and gnuplot scripts but no PNGs");
+  cmd->add_option("--robustness", args->robustness,
+                  "Unseen corridor maps on which every best-of-run genome is re-run (0: none)")
+      ->check(CLI::Range(0, 10000))
+      ->capture_default_str();
+  cmd->add_option("--report-seed", args->report_seed,
+                  "Seed of the unseen maps and trial seeds (robustness, Figure 6)")
+      ->capture_default_str();
+  cmd->add_flag("--no-figure6", args->no_figure6, "Do not simulate the trajectories of Figure 6");
   cmd->callback([&run, args] {
     run = [args] {
       report::ReportOptions options;
@@ -50,7 +63,15 @@ void add_report_command(CLI::App& app, CommandRun& run) {
       const std::filesystem::path out = args->out.empty()
                                             ? std::filesystem::path(args->dir) / "report"
                                             : std::filesystem::path(args->out);
-      const report::ReportResult r = report::write_report(ex, out, options);
+      report::SimulationOptions sim;
+      sim.robustness_trials = args->robustness;
+      sim.report_seed = args->report_seed;
+      sim.figure6 = !args->no_figure6;
+      sim.success_threshold = args->threshold;
+      std::filesystem::create_directories(out);
+      const report::ReportExtras extras =
+          report::simulate_report_extras(ex, out, sim, options.rendering);
+      const report::ReportResult r = report::write_report(ex, out, options, extras);
       std::printf("report: %s (%d finished, %d unfinished runs)\n", r.markdown.string().c_str(),
                   r.finished_runs, r.unfinished_runs);
       if (!r.figure5.rendered && options.rendering == report::Rendering::Render)

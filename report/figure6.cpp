@@ -1,5 +1,6 @@
 #include "report/figure6.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "common/errors.hpp"
@@ -33,10 +34,16 @@ FigureResult write_trajectory_figure(const fs::path& out_dir, const std::string&
     for (const auto& o : map.obstacles) {
       if (o.kind != kind) continue;
       any = true;
-      std::snprintf(buf, sizeof buf, "%.6f %.6f\n%.6f %.6f\n%.6f %.6f\n%.6f %.6f\n%.6f %.6f\n\n",
-                    o.x_min, o.y_min, o.x_max, o.y_min, o.x_max, o.y_max, o.x_min, o.y_max, o.x_min,
-                    o.y_min);
-      boxes += buf;
+      // The corners in order, the first repeated to close the polygon.
+      const double c = std::cos(o.yaw_rad), sn = std::sin(o.yaw_rad);
+      const double hx[] = {-0.5, 0.5, 0.5, -0.5, -0.5}, hy[] = {-0.5, -0.5, 0.5, 0.5, -0.5};
+      for (int k = 0; k < 5; ++k) {
+        const double dx = hx[k] * o.size_x, dy = hy[k] * o.size_y;
+        std::snprintf(buf, sizeof buf, "%.6f %.6f\n", o.centre_x + c * dx - sn * dy,
+                      o.centre_y + sn * dx + c * dy);
+        boxes += buf;
+      }
+      boxes += "\n";
     }
     // An empty index would make gnuplot fail; a degenerate point off the plot keeps it valid.
     if (!any) {

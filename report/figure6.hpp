@@ -19,11 +19,14 @@ struct TrajectorySample {
   double central_x = 0.0, central_y = 0.0;  // segment 7 (the central one)
 };
 
-// An obstacle's footprint, axis-aligned, in metres.
+// An obstacle's footprint: a rectangle of the given sizes about its centre, turned by yaw about
+// z; metres and radians.
 enum class ObstacleKind { Wall, TallBox, SmallBox };
 struct Footprint {
   ObstacleKind kind = ObstacleKind::SmallBox;
-  double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;
+  double centre_x = 0.0, centre_y = 0.0;
+  double size_x = 0.0, size_y = 0.0;
+  double yaw_rad = 0.0;
 };
 
 struct MapDrawing {

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common/errors.hpp"
+#include "common/infix.hpp"
 #include "report/eq1.hpp"
 
 namespace snakebot::report {
@@ -451,7 +452,15 @@ std::string best_genomes_markdown(const Experiment& ex, const std::vector<BestOf
     md += std::string("Best finished run: ") + name + ", fitness " +
           fmt("%.1f", best->summary.best_fitness) + " (`" + (best->dir / "best.xml").string() +
           "`).\n\n";
-    std::string infix = read_file_or(best->dir / "best.txt", "(no best.txt)\n");
+    std::string infix = read_file_or(best->dir / "best.txt", "");
+    if (infix.empty()) {
+      // No best.txt: print the supplied genome, simplified, if there is one.
+      for (const BestOfRun& g : genomes)
+        if (g.approach == a.name && g.run == best->index)
+          infix = "horizontal: " + to_infix(simplify(g.genome.horizontal)) +
+                  "\nvertical: " + to_infix(simplify(g.genome.vertical)) + "\n";
+    }
+    if (infix.empty()) infix = "(no best.txt)\n";
     if (!infix.empty() && infix.back() != '\n') infix += '\n';
     md += "```\n" + infix + "```\n\n";
     // The Eq. 1 check needs the genomes themselves.
@@ -589,8 +598,15 @@ ReportResult write_report(const Experiment& ex, const fs::path& out_dir,
   md += "## Figure 6: trajectory of a best-of-run bot\n\n";
   if (extras.figure6.empty()) {
     md +=
-        "Not in this report: it needs the simulation to record the trajectory of a best-of-run "
-        "genome (`report::write_trajectory_figure`).\n\n";
+        "Not in this report (`snakebot report --figure6`, or no finished run with a readable "
+        "best.xml).\n\n";
+  } else {
+    md +=
+        "The best finished run of each approach, re-run on unseen map 0 of the robustness maps "
+        "(rough corridor), seen from above: centre of mass (thick) and central segment (thin) "
+        "over the walls, the two groups of tall boxes and the small boxes. Data: "
+        "`fig6_<approach>.dat` (time, centre of mass x y, segment 7 x y; metres), "
+        "`fig6_<approach>_map.dat`.\n\n";
   }
   for (const FigureResult& f : extras.figure6) {
     if (f.rendered)
@@ -602,12 +618,32 @@ ReportResult write_report(const Experiment& ex, const fs::path& out_dir,
   md += "## Robustness on unseen maps\n\n";
   if (extras.robustness) {
     md += robustness_markdown(*extras.robustness, options.success_threshold);
-    md += "\nCSV: [robustness.csv](robustness.csv). " + extras.robustness_note + "\n\n";
+    md +=
+        "\nCSV: [robustness.csv](robustness.csv), every trial: "
+        "[robustness_trials.csv](robustness_trials.csv). " +
+        extras.robustness_note + "\n\n";
     write_text_file(out_dir / "robustness.csv", robustness_csv(*extras.robustness));
+    std::string trials = "approach,run,trial,fitness\n";
+    for (std::size_t g = 0;
+         g < extras.robustness_genomes.size() && g < extras.robustness_fitness.size(); ++g)
+      for (std::size_t t = 0; t < extras.robustness_fitness[g].size(); ++t) {
+        char row[128];
+        std::snprintf(row, sizeof row, "%s,%02d,%zu,%.17g\n",
+                      extras.robustness_genomes[g].approach.c_str(),
+                      extras.robustness_genomes[g].run, t, extras.robustness_fitness[g][t]);
+        trials += row;
+      }
+    write_text_file(out_dir / "robustness_trials.csv", trials);
   } else {
     md +=
-        "Not in this report: it needs the simulation to re-evaluate every best-of-run genome "
-        "(`report::reevaluate`).\n\n";
+        "Not in this report (`snakebot report --robustness N`, or no finished run with a "
+        "readable best.xml).\n\n";
+  }
+  if (!extras.simulation_problems.empty()) {
+    md += "Left out of the Eq. 1 check, Figure 6 and robustness:\n\n";
+    for (const std::string& p : extras.simulation_problems)
+      md += "- " + p + "\n";
+    md += "\n";
   }
   write_text_file(result.markdown, md);
   return result;

@@ -68,6 +68,9 @@ struct ReportExtras {
   std::vector<BestOfRun> best_genomes;
   std::optional<std::vector<RobustnessRow>> robustness;  // per approach
   std::string robustness_note;                           // how it was computed (maps, seeds)
+  std::vector<BestOfRun> robustness_genomes;             // the genomes re-evaluated ...
+  std::vector<std::vector<double>> robustness_fitness;   // ... and their fitness per unseen trial
+  std::vector<std::string> simulation_problems;          // best.xml or config.toml not usable
   std::vector<FigureResult> figure6;                     // one per approach shown
 };
 

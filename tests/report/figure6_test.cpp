@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <numbers>
 #include <sstream>
 
 #include "common/errors.hpp"
@@ -36,10 +37,10 @@ TEST(Figure6, WritesTrajectoryMapAndPng) {
   map.x_max = 3.5;
   map.y_min = -0.1;
   map.y_max = 0.7;
-  map.obstacles = {{ObstacleKind::Wall, -0.2, 3.5, -0.1, 0.0},
-                   {ObstacleKind::Wall, -0.2, 3.5, 0.6, 0.7},
-                   {ObstacleKind::TallBox, 1.0, 1.2, 0.0, 0.24},
-                   {ObstacleKind::SmallBox, 2.0, 2.05, 0.3, 0.34}};
+  map.obstacles = {{ObstacleKind::Wall, 1.65, -0.05, 3.7, 0.1, 0.0},
+                   {ObstacleKind::Wall, 1.65, 0.65, 3.7, 0.1, 0.0},
+                   {ObstacleKind::TallBox, 1.1, 0.12, 0.2, 0.24, 0.0},
+                   {ObstacleKind::SmallBox, 2.0, 0.3, 0.04, 0.04, std::numbers::pi / 4}};
   const Rendering rendering = std::system("command -v gnuplot >/dev/null 2>&1") == 0
                                   ? Rendering::Render
                                   : Rendering::ScriptsOnly;

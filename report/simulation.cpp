@@ -1,0 +1,181 @@
+#include "report/simulation.hpp"
+
+#include <cinttypes>
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "common/config_reader.hpp"
+#include "common/errors.hpp"
+#include "common/genome_xml.hpp"
+#include "worker/scene.hpp"
+#include "worker/trial.hpp"
+
+namespace snakebot::report {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Genomes as evolved may be larger than the defaults allow (GT adds depth): read any valid one.
+GenomeRules permissive_rules() {
+  GenomeRules rules{Sensing::On, TreeLimits{}};
+  rules.limits.max_depth = 1000;
+  rules.limits.max_size = 1000000;
+  return rules;
+}
+
+const RunRecord* find_run(const Experiment& ex, const std::string& approach, int index) {
+  for (const ApproachRuns& a : ex.approaches)
+    if (a.name == approach)
+      for (const RunRecord& r : a.runs)
+        if (r.index == index) return &r;
+  return nullptr;
+}
+
+ObstacleKind classify(const BoxSpec& b, double half_width) {
+  if (b.kind == SurfaceKind::Rough) return ObstacleKind::SmallBox;
+  // Side walls and the closed end lie outside the corridor's interior; tall boxes inside it.
+  const bool outside = std::abs(b.centre_y_m) >= half_width || b.centre_x_m <= 0.0;
+  return outside ? ObstacleKind::Wall : ObstacleKind::TallBox;
+}
+
+}  // namespace
+
+BestGenomes read_best_genomes(const Experiment& ex) {
+  BestGenomes out;
+  for (const ApproachRuns& a : ex.approaches)
+    for (const RunRecord& r : a.runs) {
+      if (!r.finished()) continue;
+      const fs::path path = r.dir / "best.xml";
+      try {
+        out.genomes.push_back(
+            {a.name, r.index, read_genome_file(path.string(), permissive_rules())});
+      } catch (const InputError& e) {
+        out.problems.push_back(e.what());
+      }
+    }
+  return out;
+}
+
+SimDef run_sim_def(const RunRecord& run) {
+  const fs::path config = run.dir / "config.toml";
+  if (!fs::exists(config)) return default_sim_def();
+  const toml::table table = parse_toml_file(config.string());
+  TableReader root(table, config.string());
+  return read_sim_def(root);
+}
+
+TrialSpec unseen_corridor_trial(const UnseenTrial& t) {
+  return TrialSpec{SceneSpec{SceneKind::Corridor, Terrain::Rough, t.map_seed}, t.trial_seed};
+}
+
+FigureResult write_figure6(const fs::path& out_dir, const std::string& name,
+                           const std::string& title, const Genome& genome, const SimDef& def,
+                           const TrialSpec& trial, Rendering rendering) {
+  TrialRunner runner(def);
+  TrajectoryRecorder recorder;
+  const TrialResult result = runner.run(genome, trial, &recorder);
+
+  std::vector<TrajectorySample> samples;
+  for (const TrajectoryRow& row : recorder.rows())
+    samples.push_back({row.time_s, row.centre_of_mass.x(), row.centre_of_mass.y(),
+                       row.segments[7].x(), row.segments[7].y()});
+
+  const SceneLayout layout = make_scene_layout(def, trial.scene);
+  MapDrawing map;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%s: fitness %.1f (%s), map seed %" PRIu64 ", trial seed %" PRIu64,
+                title.c_str(), result.fitness, std::string(snakebot::name(result.status)).c_str(),
+                trial.scene.map_seed, trial.trial_seed);
+  map.title = buf;
+  const double half = 0.5 * layout.width_m;
+  map.x_min = -def.scene.wall_thickness_m;
+  map.x_max = layout.exit_x_m;
+  map.y_min = -half - def.scene.wall_thickness_m;
+  map.y_max = half + def.scene.wall_thickness_m;
+  for (const BoxSpec& b : layout.boxes)
+    map.obstacles.push_back(
+        {classify(b, half), b.centre_x_m, b.centre_y_m, b.size_x_m, b.size_y_m, b.yaw_rad});
+  // A bot that left the corridor (it has an open exit) stays in the picture.
+  for (const TrajectorySample& s : samples) {
+    map.x_max = std::max({map.x_max, s.com_x + 0.05, s.central_x + 0.05});
+    map.x_min = std::min({map.x_min, s.com_x - 0.05, s.central_x - 0.05});
+  }
+  return write_trajectory_figure(out_dir, name, samples, map, rendering);
+}
+
+ReportExtras simulate_report_extras(const Experiment& ex, const fs::path& out_dir,
+                                    const SimulationOptions& options, Rendering rendering) {
+  ReportExtras extras;
+  BestGenomes best = read_best_genomes(ex);
+  extras.best_genomes = best.genomes;
+  extras.simulation_problems = best.problems;
+
+  // Each genome runs with the SimDef of the run that evolved it.
+  std::map<std::pair<std::string, int>, SimDef> defs;
+  std::vector<BestOfRun> usable;
+  for (const BestOfRun& g : best.genomes) {
+    const RunRecord* run = find_run(ex, g.approach, g.run);
+    try {
+      defs.emplace(std::pair(g.approach, g.run), run_sim_def(*run));
+      usable.push_back(g);
+    } catch (const InputError& e) {
+      extras.simulation_problems.push_back(e.what());
+    }
+  }
+  const std::vector<UnseenTrial> trials =
+      unseen_trials(options.report_seed, std::max(1, options.robustness_trials));
+
+  if (options.figure6) {
+    // The best finished run of each approach, on the first unseen map.
+    for (const ApproachRuns& a : ex.approaches) {
+      const BestOfRun* pick = nullptr;
+      double best_fitness = -1.0;
+      for (const BestOfRun& g : usable) {
+        if (g.approach != a.name) continue;
+        const RunRecord* run = find_run(ex, g.approach, g.run);
+        if (run->summary.best_fitness > best_fitness) {
+          best_fitness = run->summary.best_fitness;
+          pick = &g;
+        }
+      }
+      if (!pick) continue;
+      char title[64];
+      std::snprintf(title, sizeof title, "%s run-%02d", a.name.c_str(), pick->run);
+      std::fprintf(stderr, "report: figure 6 for %s\n", title);
+      extras.figure6.push_back(write_figure6(out_dir, "fig6_" + a.name, title, pick->genome,
+                                             defs.at({pick->approach, pick->run}),
+                                             unseen_corridor_trial(trials[0]), rendering));
+    }
+  }
+
+  if (options.robustness_trials > 0 && !usable.empty()) {
+    std::size_t done = 0;
+    const auto fitness =
+        reevaluate(usable, trials, [&](const Genome& genome, const UnseenTrial& t) {
+          // Find the SimDef of the genome being evaluated: reevaluate goes genome by genome.
+          const BestOfRun& g = usable[done / trials.size()];
+          ++done;
+          if (done % trials.size() == 1 || trials.size() == 1)
+            std::fprintf(stderr, "report: robustness %s run-%02d (%zu of %zu genomes)\n",
+                         g.approach.c_str(), g.run, (done - 1) / trials.size() + 1, usable.size());
+          TrialRunner runner(defs.at({g.approach, g.run}));
+          return runner.run(genome, unseen_corridor_trial(t)).fitness;
+        });
+    extras.robustness = robustness_table(usable, fitness, options.success_threshold);
+    char note[512];
+    std::snprintf(note, sizeof note,
+                  "Every finished run's best genome (%zu) re-evaluated on %d unseen corridor maps "
+                  "(rough terrain; map and trial seeds derived from report seed %" PRIu64
+                  ", stage 3, which no evolution uses), one trial each, with its run's simulation "
+                  "settings.",
+                  usable.size(), options.robustness_trials, options.report_seed);
+    extras.robustness_note = note;
+    extras.robustness_fitness = fitness;
+    extras.robustness_genomes = usable;
+  }
+  return extras;
+}
+
+}  // namespace snakebot::report

@@ -1,0 +1,53 @@
+// The parts of the report that run the simulation (worker's TrialRunner): the best genomes read
+// from best.xml, Figure 6 (a best-of-run bot's trajectory over the corridor map) and the
+// robustness re-evaluation on unseen maps. Runs one trial at a time in this process.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/sim_def.hpp"
+#include "common/trial_types.hpp"
+#include "report/figure6.hpp"
+#include "report/report.hpp"
+#include "report/robustness.hpp"
+
+namespace snakebot::report {
+
+struct SimulationOptions {
+  int robustness_trials = 10;     // N unseen maps (one trial each) per genome; 0 skips robustness
+  std::uint64_t report_seed = 1;  // the unseen maps and trial seeds derive from it
+  bool figure6 = true;            // draw the best run of each approach
+  double success_threshold = 100.0;  // "still above" in the robustness table
+};
+
+struct BestGenomes {
+  std::vector<BestOfRun> genomes;     // of finished runs, in experiment order
+  std::vector<std::string> problems;  // best.xml files that could not be read, with the reason
+};
+
+// Reads best.xml of every finished run (any valid genome: sensing allowed, generous limits).
+BestGenomes read_best_genomes(const Experiment& ex);
+
+// The SimDef a run was evolved with: [physics], [scene] and [controller] of its config.toml
+// (defaults where absent). Throws InputError naming file, line and key.
+SimDef run_sim_def(const RunRecord& run);
+
+// The unseen trial `t` as a trial of the rough corridor.
+TrialSpec unseen_corridor_trial(const UnseenTrial& t);
+
+// Figure 6: the trajectory (centre of mass, segment 7) of `genome` in `trial` over that trial's
+// corridor map, written as fig6_<name>.{dat,gp,png} into `out_dir`.
+FigureResult write_figure6(const std::filesystem::path& out_dir, const std::string& name,
+                           const std::string& title, const Genome& genome, const SimDef& def,
+                           const TrialSpec& trial, Rendering rendering);
+
+// Everything the simulation adds to a report: best genomes (for the Eq. 1 check), Figure 6 for
+// the best finished run of each approach on unseen map 0, and the robustness table. Progress goes
+// to stderr (a robustness pass is N trials per finished run).
+ReportExtras simulate_report_extras(const Experiment& ex, const std::filesystem::path& out_dir,
+                                    const SimulationOptions& options, Rendering rendering);
+
+}  // namespace snakebot::report
