@@ -39,9 +39,7 @@ int arity(Symbol s);
 std::string_view symbol_name(Symbol s);
 // The symbol of an XML element name, if it is one.
 std::optional<Symbol> symbol_from_name(std::string_view name);
-inline bool is_terminal(Symbol s) {
-  return arity(s) == 0;
-}
+inline bool is_terminal(Symbol s) { return arity(s) == 0; }
 
 // One node; `value` is meaningful for Constant only (and 0 elsewhere).
 struct Node {
@@ -86,11 +84,10 @@ struct LrfChromosome {
 
 // Decoded LRF parameters in their units.
 struct LrfParams {
-  double
-      orientation_rad;  // angle of the ray to the joint's horizontal axis, in the segment's
-                        // horizontal plane; 0 = perpendicular to the body, positive toward the head
-  double range_cm;      // the ray's length
-  double threshold_rad;  // active while the horizontal actuator's angle >= this
+  double orientation_rad;  // angle of the ray to the joint's horizontal axis, in the segment's
+                           // horizontal plane; 0 = perpendicular to the body, positive toward the head
+  double range_cm;         // the ray's length
+  double threshold_rad;    // active while the horizontal actuator's angle >= this
 };
 
 LrfParams decode(const LrfChromosome& c);
@@ -110,8 +107,8 @@ enum class Sensing : std::uint8_t { Off, On };
 
 // Structural limits every genome respects (checked on reading and on every operator's output).
 struct TreeLimits {
-  int max_depth = 17;          // levels, root = 1; leaves room for GT's C(A, B)
-  std::size_t max_size = 400;  // nodes per tree
+  int max_depth = 24;          // levels, root = 1; the stage-2 limit of GpDef (room for C(A, B))
+  std::size_t max_size = 600;  // nodes per tree; the stage-2 limit of GpDef
 };
 
 }  // namespace snakebot

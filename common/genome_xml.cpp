@@ -128,8 +128,10 @@ std::vector<pugi::xml_node> element_children(const ReadContext& ctx, const pugi:
   for (pugi::xml_node c = node.first_child(); c; c = c.next_sibling()) {
     if (c.type() == pugi::node_element)
       out.push_back(c);
-    else if (c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) {
-      // Point at the text itself, not at the whitespace that leads to it.
+    else if ((c.type() == pugi::node_pcdata || c.type() == pugi::node_cdata) &&
+             !trimmed(c.value()).empty()) {
+      // Whitespace is layout (kept only if the caller parsed with parse_ws_pcdata); other text is
+      // an error. Point at the text itself, not at the whitespace that leads to it.
       const std::string_view text = c.value();
       const std::size_t lead = std::min(text.find_first_not_of(" \t\r\n"), text.size());
       const std::ptrdiff_t at = c.offset_debug();
@@ -281,7 +283,7 @@ pugi::xml_node parse_document(pugi::xml_document& doc, std::string_view xml,
   // pugixml would stop at a NUL and could accept a truncated prefix: refuse it outright.
   if (const std::size_t nul = xml.find('\0'); nul != std::string_view::npos)
     throw InputError(located(source, line_of_offset(xml, static_cast<std::ptrdiff_t>(nul)),
-                             "the document contains a NUL byte"));
+                             "the document contains a NUL byte (genome files are UTF-8 text)"));
   const pugi::xml_parse_result r =
       doc.load_buffer(xml.data(), xml.size(), pugi::parse_default, pugi::encoding_utf8);
   if (!r)
@@ -300,7 +302,7 @@ pugi::xml_node parse_document(pugi::xml_document& doc, std::string_view xml,
 }
 
 std::vector<GenomeRecord> read_pool(const ReadContext& ctx, const pugi::xml_node& root) {
-  check_attributes(ctx, root, {"version"});
+  check_attributes(ctx, root, {"version", "label"});
   check_version(ctx, root, VersionRule::Required);
   std::vector<GenomeRecord> out;
   for (const pugi::xml_node& g : element_children(ctx, root))
@@ -311,8 +313,9 @@ std::vector<GenomeRecord> read_pool(const ReadContext& ctx, const pugi::xml_node
 std::string read_text_file(const std::string& path) {
   std::error_code ec;
   const auto status = std::filesystem::status(path, ec);
-  if (ec || !std::filesystem::exists(status))
+  if (!ec && !std::filesystem::exists(status))
     throw InputError(located(path, 0, "cannot open: no such file"));
+  if (ec) throw InputError(located(path, 0, "cannot open: " + ec.message()));
   // A fifo or a device could block or never end.
   if (!std::filesystem::is_regular_file(status))
     throw InputError(located(path, 0, "not a regular file"));
@@ -374,6 +377,17 @@ void add_declaration(pugi::xml_document& doc) {
   decl.append_attribute("encoding") = "UTF-8";
 }
 
+// The element name of a symbol as a C string (pugixml's interface), built once.
+const char* element_name(Symbol s) {
+  static const std::array<std::string, kSymbolCount> names = [] {
+    std::array<std::string, kSymbolCount> out;
+    for (std::size_t i = 0; i < kSymbolCount; ++i)
+      out[i] = symbol_name(static_cast<Symbol>(i));
+    return out;
+  }();
+  return names[static_cast<std::size_t>(s)].c_str();
+}
+
 void append_tree(pugi::xml_node holder, const Tree& tree) {
   // Each open element with the number of operands it still waits for.
   struct Open {
@@ -383,7 +397,7 @@ void append_tree(pugi::xml_node holder, const Tree& tree) {
   std::vector<Open> open{{holder, 1}};
   for (const Node& n : tree.nodes) {
     Open& top = open.back();
-    pugi::xml_node e = top.node.append_child(std::string(symbol_name(n.symbol)).c_str());
+    pugi::xml_node e = top.node.append_child(element_name(n.symbol));
     --top.owed;
     if (n.symbol == Symbol::Constant) e.append_attribute("value") = format_double(n.value).c_str();
     if (arity(n.symbol) > 0)
@@ -443,21 +457,35 @@ std::string genome_to_xml(const Genome& genome) {
   return document_text(doc);
 }
 
-std::string genomes_to_xml(const std::vector<Genome>& genomes, const std::vector<double>* fitness) {
+void append_genomes(pugi::xml_node parent, const std::vector<Genome>& genomes,
+                    const std::vector<double>* fitness) {
   if (fitness && fitness->size() != genomes.size())
-    throw std::invalid_argument("genomes_to_xml: " + std::to_string(fitness->size()) +
+    throw std::invalid_argument("append_genomes: " + std::to_string(fitness->size()) +
                                 " fitness values for " + std::to_string(genomes.size()) +
                                 " genomes");
-  pugi::xml_document doc;
-  add_declaration(doc);
-  pugi::xml_node pool = doc.append_child("genomes");
+  pugi::xml_node pool = parent.append_child("genomes");
   pool.append_attribute("version") = kGenomeFormatVersion;
   for (std::size_t i = 0; i < genomes.size(); ++i) {
     GenomeRecord r{genomes[i], std::nullopt, {}};
     if (fitness) r.fitness = (*fitness)[i];
     append_genome(pool, r);
   }
+}
+
+std::string genomes_to_xml(const std::vector<Genome>& genomes, const std::vector<double>* fitness) {
+  pugi::xml_document doc;
+  add_declaration(doc);
+  append_genomes(doc, genomes, fitness);
   return document_text(doc);
+}
+
+std::vector<GenomeRecord> genome_records_from_node(const pugi::xml_node& element,
+                                                   const std::string& source,
+                                                   std::string_view document_text,
+                                                   const GenomeRules& rules) {
+  const ReadContext ctx{source, document_text, rules};
+  if (std::strcmp(element.name(), "genomes") == 0) return read_pool(ctx, element);
+  return {read_genome_element(ctx, element, VersionRule::Required)};
 }
 
 GenomeRecord genome_record_from_node(const pugi::xml_node& genome_element,

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <sstream>
 
 #include "common/errors.hpp"
 #include "common/random_genome.hpp"
@@ -176,6 +177,35 @@ TEST(GenomeXml, EmbeddedGenomeErrorsNameTheLineOfTheWholeDocument) {
   }
 }
 
+TEST(GenomeXml, EmbeddedGenomeIgnoresLayoutWhitespaceKeptByTheCallersParse) {
+  pugi::xml_document doc;
+  ASSERT_TRUE(doc.load_string(kExample,
+                              pugi::parse_default | pugi::parse_ws_pcdata | pugi::parse_comments));
+  EXPECT_EQ(genome_from_node(doc.child("genome"), "ws", kExample),
+            genome_from_xml(kExample, "example"));
+}
+
+TEST(GenomeXml, EmbeddedPoolRoundTrip) {
+  Rng rng = derive_rng(6, 0, 0, 0, StreamPurpose::Test);
+  const std::vector<Genome> pool = {testing::random_genome(rng, 5), testing::random_genome(rng, 5)};
+  const std::vector<double> fitness = {0.5, 0.25};
+  pugi::xml_document doc;
+  pugi::xml_node checkpoint = doc.append_child("checkpoint");
+  append_genomes(checkpoint, pool, &fitness);
+  std::ostringstream out;
+  doc.save(out);
+  const std::string text = out.str();
+  pugi::xml_document again;
+  ASSERT_TRUE(again.load_string(text.c_str()));
+  const std::vector<GenomeRecord> back =
+      genome_records_from_node(again.child("checkpoint").child("genomes"), "ckpt", text);
+  ASSERT_EQ(back.size(), 2u);
+  for (std::size_t i = 0; i < pool.size(); ++i) {
+    EXPECT_TRUE(testing::bit_identical(back[i].genome, pool[i]));
+    EXPECT_EQ(back[i].fitness, fitness[i]);
+  }
+}
+
 TEST(GenomeXml, FilesAreWrittenAtomicallyAndRead) {
   const auto dir = std::filesystem::temp_directory_path() /
                    (std::string("snakebot_genome_xml_test_") + std::to_string(::getpid()));
@@ -300,18 +330,21 @@ TEST(GenomeXmlRules, TextInsideElements) {
 }
 
 TEST(GenomeXmlRules, DepthLimit) {
-  // 17 nested levels are allowed, 18 are not; the error names the line of the 18th level.
+  // The default limit's levels are allowed, one more is not; the error names the line of the
+  // level past the limit.
+  const int limit = TreeLimits{}.max_depth;
   std::string deep;
-  for (int i = 0; i < 16; ++i)
+  for (int i = 0; i < limit - 1; ++i)
     deep += "<sin>";
   std::string ok_closed = deep + "<time/>";
-  for (int i = 0; i < 16; ++i)
+  for (int i = 0; i < limit - 1; ++i)
     ok_closed += "</sin>";
   EXPECT_EQ(read_error(document(ok_closed)), "");
   std::string too_deep = deep + "<sin>\n<time/></sin>";
-  for (int i = 0; i < 16; ++i)
+  for (int i = 0; i < limit - 1; ++i)
     too_deep += "</sin>";
-  EXPECT_READ_ERROR(document(too_deep), 6, "the horizontal tree is deeper than the limit of 17");
+  EXPECT_READ_ERROR(document(too_deep), 6,
+                    "the horizontal tree is deeper than the limit of " + std::to_string(limit));
   GenomeRules shallow;
   shallow.limits.max_depth = 3;
   EXPECT_THAT(read_error(document("<time/>", "<sin><cos><sin><adf/></sin></cos></sin>"), shallow),
@@ -333,7 +366,8 @@ TEST(GenomeXmlRules, HostileNestingIsRejectedWithoutExhaustingTheStack) {
   deep += "<time/>";
   for (int i = 0; i < 200000; ++i)
     deep += "</sin>";
-  EXPECT_READ_ERROR(document(deep), 5, "deeper than the limit of 17");
+  EXPECT_READ_ERROR(document(deep), 5,
+                    "deeper than the limit of " + std::to_string(TreeLimits{}.max_depth));
   GenomeRules unlimited;
   unlimited.limits = TreeLimits{1 << 30, std::size_t{1} << 30};
   EXPECT_EQ(read_error(document(deep), unlimited), "");
@@ -445,6 +479,16 @@ TEST(GenomeXmlRules, EveryTruncationOfAValidDocumentIsRejected) {
     EXPECT_THAT(message, StartsWith("g.xml")) << "prefix of " << n << " bytes was accepted";
   }
   EXPECT_EQ(read_error(xml.substr(0, complete)), "");
+}
+
+TEST(GenomeXmlRules, EveryTruncationOfAPoolIsRejected) {
+  Rng rng = derive_rng(8, 0, 0, 0, StreamPurpose::Test);
+  const std::string xml =
+      genomes_to_xml({testing::random_genome(rng, 3), testing::random_genome(rng, 3)});
+  const std::size_t complete = xml.rfind("</genomes>") + std::string("</genomes>").size();
+  for (std::size_t n = 0; n < complete; ++n)
+    EXPECT_THROW(genomes_from_xml(xml.substr(0, n), "p.xml"), InputError) << n << " bytes";
+  EXPECT_EQ(genomes_from_xml(xml.substr(0, complete), "p.xml").size(), 2u);
 }
 
 TEST(GenomeXmlRules, PoolDocuments) {
