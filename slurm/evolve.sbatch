@@ -34,4 +34,13 @@ for ((i = 0; i < ${#args[@]}; i++)); do
   esac
 done
 [ -n "$out" ] || { echo "evolve.sbatch: give the run folder with --out DIR (or --resume DIR)" >&2; exit 2; }
-snakebot_slurm_run "$out" "$@"
+if [ "$(snakebot_run_status "$out")" = finished ]; then
+  echo "snakebot-slurm: $out is finished already; nothing to do"
+  exit 0
+fi
+# A run folder with a checkpoint resumes (after a requeue, or a resubmission of the same command).
+if [ -f "$out/checkpoint.xml" ]; then
+  snakebot_slurm_run "$out" evolve --resume "$out"
+else
+  snakebot_slurm_run "$out" evolve "$@"
+fi

@@ -1,64 +1,6 @@
 #!/usr/bin/env bash
-# Shared by the sbatch scripts of slurm/ (sourced from $SNAKEBOT_HOME/slurm/lib.sh): the run seed
-# of an experiment task, the task list, and one run under Slurm with checkpoint, signal and requeue
-# handling. See the README's "Slurm" section.
-
-# --- seeds -----------------------------------------------------------------------------------
-# SplitMix64's finaliser in bash's 64-bit arithmetic (wrapping multiply; >> is arithmetic in
-# bash, so every shift is masked to make it logical). Same as snakebot::mix64 (common/random.cpp).
-_snakebot_mix64() {
-  local x=$(($1 + 0x9e3779b97f4a7c15))
-  x=$(((x ^ ((x >> 30) & 0x3ffffffff)) * 0xbf58476d1ce4e5b9))
-  x=$(((x ^ ((x >> 27) & 0x1fffffffff)) * 0x94d049bb133111eb))
-  echo $((x ^ ((x >> 31) & 0x1ffffffff)))
-}
-
-# The approaches' fixed codes in the seed derivation.
-snakebot_approach_code() {
-  case "$1" in
-    canonical) echo 0 ;;
-    seeding) echo 1 ;;
-    gt) echo 2 ;;
-    *) echo "snakebot: unknown approach '$1' (canonical, seeding, gt)" >&2; return 2 ;;
-  esac
-}
-
-# snakebot_run_seed EXPERIMENT_SEED APPROACH RUN → the run's --seed, printed unsigned:
-#   derive_seed(experiment_seed, stage 0, generation = approach code, index = run, Experiment)
-# of common/random.hpp (canonical 0, seeding 1, gt 2; runs from 0).
-snakebot_run_seed() {
-  local code h
-  code=$(snakebot_approach_code "$2") || return 2
-  h=$(_snakebot_mix64 "$1")
-  h=$(_snakebot_mix64 $((h ^ 7)))  # StreamPurpose::Experiment
-  h=$(_snakebot_mix64 $((h ^ 0)))  # stage
-  h=$(_snakebot_mix64 $((h ^ code)))
-  h=$(_snakebot_mix64 $((h ^ $3)))
-  printf '%u\n' "$h"
-}
-
-# --- task lists ------------------------------------------------------------------------------
-# A task file lists the experiment, one approach a line:
-#   APPROACH  CONFIG  RUNS  [extra evolve arguments ...]
-# '#' starts a comment; CONFIG is relative to $SNAKEBOT_HOME unless absolute. Tasks are numbered
-# from 0 in file order: the first approach's runs 0 .. RUNS−1, then the next approach's.
-
-# snakebot_task_count FILE → the number of tasks.
-snakebot_task_count() {
-  awk '{sub(/#.*/, "")} NF >= 3 {n += $3} END {print n + 0}' "$1"
-}
-
-# snakebot_task FILE ID → "APPROACH CONFIG RUN EXTRA..." of task ID, or an error.
-snakebot_task() {
-  awk -v id="$2" '{sub(/#.*/, "")} NF >= 3 {
-      if (id < n + $3) { extra = ""; for (i = 4; i <= NF; i++) extra = extra " " $i;
-                          print $1, $2, id - n extra; found = 1; exit }
-      n += $3 }
-    END { if (!found) exit 1 }' "$1" || {
-    echo "snakebot: task $2 is not in $1 ($(snakebot_task_count "$1") tasks)" >&2
-    return 2
-  }
-}
+# Shared by the sbatch scripts of slurm/ (sourced from $SNAKEBOT_HOME/slurm/lib.sh): one snakebot
+# run under Slurm with signal passing and requeue-to-resume. See the README's "Slurm" section.
 
 # --- one run ---------------------------------------------------------------------------------
 # summary.json's status of a run folder ("" if there is none).
@@ -73,11 +15,11 @@ _snakebot_forward() {
   if [ -n "${_snakebot_child:-}" ]; then kill -s "$sig" "$_snakebot_child" 2>/dev/null || true; fi
 }
 
-# snakebot_slurm_run OUT_DIR EVOLVE_ARGS...
-# Runs `snakebot evolve EVOLVE_ARGS` (or `snakebot evolve --resume OUT_DIR` when OUT_DIR holds a
-# checkpoint) under the launcher, passes TERM/USR1 that reach the batch shell on to it, and when
-# the run stopped at a signal (summary status "stopped") requeues this job so that it resumes.
-# Returns the run's exit code (0 for finished, stopped or skipped).
+# snakebot_slurm_run RUN_DIR SNAKEBOT_ARGS...
+# Runs `snakebot SNAKEBOT_ARGS` under the launcher (srun, mpirun or none), passes TERM/USR1/INT that
+# reach the batch shell on to it, and when the run in RUN_DIR stopped at a signal (summary.json
+# status "stopped") requeues this job, whose next start resumes it. Returns snakebot's exit code
+# (0 for finished or stopped).
 snakebot_slurm_run() {
   local out=$1
   shift
@@ -86,16 +28,7 @@ snakebot_slurm_run() {
   local status
   status=$(snakebot_run_status "$out")
   echo "snakebot-slurm: $(date -u +%FT%TZ) job ${SLURM_JOB_ID:-?} restart ${SLURM_RESTART_COUNT:-0} on $(hostname): $out (status '${status:-new}')"
-  if [ "$status" = finished ]; then
-    echo "snakebot-slurm: $out is finished already; nothing to do"
-    return 0
-  fi
-  local -a cmd
-  if [ -f "$out/checkpoint.xml" ]; then
-    cmd=("$bin" evolve --resume "$out")
-  else
-    cmd=("$bin" evolve "$@")
-  fi
+  local -a cmd=("$bin" "$@")
   # Open MPI refuses root without these; harmless otherwise.
   export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
   case "$launcher" in

@@ -57,6 +57,6 @@ endif()
 foreach(slurm_test run_mpi_job sbatch_scripts)
   add_test(NAME slurm_${slurm_test}
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/${slurm_test}_test.sh ${PROJECT_BINARY_DIR})
-  set_tests_properties(slurm_${slurm_test} PROPERTIES LABELS slurm TIMEOUT 240 SKIP_RETURN_CODE 77
+  set_tests_properties(slurm_${slurm_test} PROPERTIES LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77
     RESOURCE_LOCK slurm_cluster ENVIRONMENT "${SNAKEBOT_MPI_ENV}")
 endforeach()

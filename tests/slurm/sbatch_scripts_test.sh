@@ -1,17 +1,15 @@
 #!/usr/bin/env bash
-# The sbatch scripts of slurm/ on a real single-node Slurm cluster (started here, stopped at the
-# end), with tests/slurm/fake_snakebot.sh standing in for `snakebot evolve` (same run-folder
-# contract) and the real `snakebot report`:
-#  A. evolve.sbatch under srun, preempted with `scancel -s TERM`: the run checkpoints, the job
-#     requeues itself, resumes from the checkpoint and ends with the same stats.csv as an
+# The sbatch scripts of slurm/ with the real snakebot on a real single-node Slurm cluster (started
+# here, stopped at the end):
+#  A. evolve.sbatch (2 ranks under srun) on configs/smoke.toml, preempted with `scancel -s TERM`
+#     (what --signal=TERM@N does before a limit): the run checkpoints, the job requeues itself,
+#     resumes from the checkpoint and ends with the stats.csv (wall time aside) and best.xml of an
 #     uninterrupted run; its log (--open-mode=append) holds both starts.
 #  B. the same with SNAKEBOT_LAUNCHER=mpirun and `scancel -b -s USR1` (--signal=B:USR1@N).
-#  C. slurm/submit.sh: the array job (2 approaches x 2 runs) and the report job (afterok); every run
-#     finished with its derived seed, and the report exists.
+#  C. slurm/submit.sh on configs/smoke-experiment.toml: the array job (3 approaches x 2 runs) and the
+#     report job (afterok); every run finished with the seed `--list-tasks` gives, and the report
+#     exists with Figure 5.
 # Usage: sbatch_scripts_test.sh BUILD_DIR. Exit 77 (CTest skip) only where Slurm cannot be installed.
-# SLURM_TEST_MODE=real runs the same checks with the real `snakebot evolve` on configs/smoke.toml
-# and slurm/smoke.tasks (the smoke experiment on Slurm, once the evolution exists); the default,
-# fake, uses the stand-in.
 set -uo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
@@ -43,24 +41,11 @@ cleanup() {
 trap cleanup EXIT
 slurm_cluster_start "$scratch/cluster" || { failed=1; exit 1; }
 cd "$scratch"
-mode=${SLURM_TEST_MODE:-fake}
-export REAL_SNAKEBOT="$build/app/snakebot" SNAKEBOT_HOME="$root"
-[ -x "$REAL_SNAKEBOT" ] || { fail "$REAL_SNAKEBOT is not built"; exit 1; }
-if [ "$mode" = real ]; then
-  export SNAKEBOT="$REAL_SNAKEBOT"
-  run_config="$root/configs/smoke.toml"
-  run_args=(--set approach=gt)
-else
-  export SNAKEBOT="$here/fake_snakebot.sh"
-  run_config="$scratch/fake.toml"
-  run_args=()
-  cat >fake.toml <<'CONF'
-approach = "gt"
-population_size = 10
-generations = 12
-seconds_per_generation = 0.25
-CONF
-fi
+export SNAKEBOT="$build/app/snakebot" SNAKEBOT_HOME="$root"
+[ -x "$SNAKEBOT" ] || { fail "$SNAKEBOT is not built"; exit 1; }
+run_config="$root/configs/smoke.toml"
+# Long enough (3 + 12 generations, a few seconds) to be preempted in the middle.
+run_args=(--set run.stage2_generations=12)
 
 # stats.csv without its wall_seconds column: what must be identical between two runs.
 stats_without_time() {
@@ -102,9 +87,7 @@ preempt_and_resume() {
   fi
   diff <(stats_without_time ref/stats.csv) <(stats_without_time "$name/stats.csv") >/dev/null ||
     fail "$name: stats.csv differs from the uninterrupted run: $(diff <(stats_without_time ref/stats.csv) <(stats_without_time "$name/stats.csv"))"
-  if [ -f ref/best.xml ]; then
-    cmp -s ref/best.xml "$name/best.xml" || fail "$name: best.xml differs from the uninterrupted run"
-  fi
+  cmp -s ref/best.xml "$name/best.xml" || fail "$name: best.xml differs from the uninterrupted run"
   [ "$(grep -c 'restart' "$log")" -ge 2 ] || fail "$name: the log does not hold both starts: $(cat "$log")"
   grep -q "evolve --resume $scratch/$name" "$log" || fail "$name: the second start did not resume: $(cat "$log")"
   echo "$name: stopped after $stopped_at generations, requeued, resumed, identical to the uninterrupted run ($((SECONDS - start)) s)"
@@ -115,38 +98,24 @@ preempt_and_resume run-srun srun
 # B. mpirun pattern (--signal=B:USR1@N reaches the batch shell, which passes it to mpirun).
 preempt_and_resume run-mpirun mpirun --signal=B:USR1@60
 
-# C. The whole set through submit.sh: 2 approaches x 2 runs (real: the smoke task list), then the report.
-if [ "$mode" = real ]; then
-  tasks="$root/slurm/smoke.tasks"
-else
-  cat >fast.toml <<'CONF'
-population_size = 10
-generations = 3
-seconds_per_generation = 0.05
-CONF
-  tasks=test.tasks
-  cat >test.tasks <<TASKS
-# approach config runs
-canonical  $scratch/fast.toml  2
-gt         $scratch/fast.toml  2   --set approach=gt
-TASKS
-fi
-submitted=$("$root/slurm/submit.sh" --tasks "$tasks" --seed 42 --ntasks 1 --time 00:05:00 exp) || fail "submit.sh failed"
+# C. The whole set through submit.sh: the smoke experiment (3 approaches x 2 runs), then the report.
+experiment="$root/configs/smoke-experiment.toml"
+submitted=$("$root/slurm/submit.sh" --ntasks 1 --time 00:05:00 --report-args "--robustness 2" "$experiment" exp) ||
+  fail "submit.sh failed"
 echo "$submitted"
 array=$(echo "$submitted" | sed -n 's/^array \([0-9]*\) .*/\1/p')
 report=$(echo "$submitted" | sed -n 's/.* report \([0-9]*\)$/\1/p')
 if [ -n "$report" ]; then
-  state=$(slurm_wait_job "$report" "${SLURM_TEST_EXPERIMENT_TIMEOUT:-60}") || fail "report job $report still $state after the timeout"
-  [ "$state" = COMPLETED ] || fail "report job ended $state: $(cat exp/slurm-logs/report-*.out 2>/dev/null)"
-  total=$(snakebot_task_count "$tasks")
-  while read -r approach runs; do
-    for ((run = 0; run < runs; run++)); do
-      dir=$(printf 'exp/%s/run-%02d' "$approach" "$run")
-      [ "$(snakebot_run_status "$dir")" = finished ] || fail "$dir: status '$(snakebot_run_status "$dir")'"
-      want=$(snakebot_run_seed 42 "$approach" "$run")
-      grep -q "\"seed\": $want," "$dir/summary.json" 2>/dev/null || fail "$dir: seed is not $want: $(cat "$dir/summary.json" 2>/dev/null)"
-    done
-  done < <(awk '{sub(/#.*/, "")} NF >= 3 {print $1, $3}' "$tasks")
+  state=$(slurm_wait_job "$report" 120) || fail "report job $report still $state after 120 s"
+  [ "$state" = COMPLETED ] || fail "report job ended $state: $(cat exp/slurm-logs/*.out 2>/dev/null)"
+  total=0
+  while read -r _ _ _ seed dir; do
+    total=$((total + 1))
+    [ "$(snakebot_run_status "$dir")" = finished ] || fail "$dir: status '$(snakebot_run_status "$dir")'"
+    grep -q "\"seed\": $seed," "$dir/summary.json" 2>/dev/null || fail "$dir: seed is not $seed: $(cat "$dir/summary.json" 2>/dev/null)"
+  done < <("$SNAKEBOT" experiment --config "$experiment" --out "$scratch/exp" --list-tasks)
+  [ "$total" -eq 6 ] || fail "the smoke experiment has $total tasks, not 6"
+  [ -s exp/report/fig5.png ] || fail "no exp/report/fig5.png"
   grep -q "All $total runs finished." exp/report/report.md 2>/dev/null || fail "exp/report/report.md missing or partial"
   echo "submit.sh: array $array and report $report COMPLETED, $total runs finished, report written ($((SECONDS - start)) s)"
 else
