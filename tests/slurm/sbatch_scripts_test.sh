@@ -44,8 +44,8 @@ cd "$scratch"
 export SNAKEBOT="$build/app/snakebot" SNAKEBOT_HOME="$root"
 [ -x "$SNAKEBOT" ] || { fail "$SNAKEBOT is not built"; exit 1; }
 run_config="$root/configs/smoke.toml"
-# Long enough (3 + 12 generations, a few seconds) to be preempted in the middle.
-run_args=(--set run.stage2_generations=12)
+# Long enough (3 + 25 generations, a few seconds) to be preempted in the middle.
+run_args=(--set run.stage2_generations=25)
 
 # stats.csv without its wall_seconds column: what must be identical between two runs.
 stats_without_time() {
