@@ -44,6 +44,14 @@ void collect_sum(const Tree& t, std::size_t i, double sign, SumTerms& terms) {
 }
 
 std::optional<Eq1Match> match_at(const Tree& t, std::size_t i) {
+  // A bare sine is the form with C1 = 1.
+  if (t.nodes[i].symbol == Symbol::Sin) {
+    SumTerms terms;
+    collect_sum(t, i + 1, 1.0, terms);
+    if (terms.ok && terms.segment_ids == 1 && terms.times == 1)
+      return Eq1Match{i, 1.0, terms.constant};
+    return std::nullopt;
+  }
   if (t.nodes[i].symbol != Symbol::Mul) return std::nullopt;
   const auto [l, r] = children(t, i);
   for (const auto& [factor, sine] : {std::pair(l, r), std::pair(r, l)}) {

@@ -18,7 +18,8 @@ struct Eq1Match {
 
 // The first subtree (in prefix order) of the form C1 · sin(ID + time + C2), either factor order,
 // where C1 and C2 are constant subexpressions (const and pi under any functions), the argument is
-// a sum (add, or sub of a constant) of exactly one segment_id, one time and constants.
+// a sum (add, or sub of a constant) of exactly one segment_id, one time and constants; a bare
+// sin(ID + time + C2) is the form with C1 = 1.
 std::optional<Eq1Match> find_eq1(const Tree& tree);
 
 // The value of a constant-only subtree rooted at `root` (empty if it holds a variable).

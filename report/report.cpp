@@ -425,7 +425,9 @@ std::string eq1_text(const Genome& g) {
   std::string out;
   for (const auto& [name, tree] :
        {std::pair("horizontal", &g.horizontal), std::pair("vertical", &g.vertical)}) {
-    const auto m = find_eq1(*tree);
+    // The raw tree, or else its simplified form (constants folded, identities removed).
+    auto m = find_eq1(*tree);
+    if (!m) m = find_eq1(simplify(*tree));
     if (!m) continue;
     out += (out.empty() ? "" : "; ") + std::string(name) + ": " + fmt("%.4g", m->c1) +
            " · sin(ID + time + " + fmt("%.4g", m->c2) + ")";

@@ -39,6 +39,17 @@ TEST(Eq1, FactorOrderConstantExpressionsAndMissingPhase) {
   EXPECT_DOUBLE_EQ(find_eq1(s)->c2, -0.5);
 }
 
+TEST(Eq1, BareSineHasAmplitudeOne) {
+  // sub(lrf, sin(add(time, segment_id)))
+  Tree t{{op(Symbol::Sub), op(Symbol::Lrf), op(Symbol::Sin), op(Symbol::Add), op(Symbol::Time),
+          op(Symbol::SegmentId)}};
+  const auto m = find_eq1(t);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(m->root, 2u);
+  EXPECT_DOUBLE_EQ(m->c1, 1.0);
+  EXPECT_DOUBLE_EQ(m->c2, 0.0);
+}
+
 TEST(Eq1, RejectsOtherForms) {
   // No time: C1 · sin(ID + C2).
   Tree no_time{
@@ -48,10 +59,16 @@ TEST(Eq1, RejectsOtherForms) {
   Tree twice{{op(Symbol::Mul), k(1.0), op(Symbol::Sin), op(Symbol::Add), op(Symbol::Time),
               op(Symbol::Add), op(Symbol::SegmentId), op(Symbol::Time)}};
   EXPECT_FALSE(find_eq1(twice).has_value());
-  // A variable amplitude: lrf · sin(ID + time).
+  // A variable amplitude, lrf · sin(ID + time): the part with the form is the sine (C1 = 1).
   Tree variable{{op(Symbol::Mul), op(Symbol::Lrf), op(Symbol::Sin), op(Symbol::Add),
                  op(Symbol::SegmentId), op(Symbol::Time)}};
-  EXPECT_FALSE(find_eq1(variable).has_value());
+  ASSERT_TRUE(find_eq1(variable).has_value());
+  EXPECT_EQ(find_eq1(variable)->root, 2u);
+  EXPECT_DOUBLE_EQ(find_eq1(variable)->c1, 1.0);
+  // A variable in the argument: sin(lrf + ID + time).
+  Tree argument{{op(Symbol::Sin), op(Symbol::Add), op(Symbol::Lrf), op(Symbol::Add),
+                 op(Symbol::SegmentId), op(Symbol::Time)}};
+  EXPECT_FALSE(find_eq1(argument).has_value());
   // cos instead of sin; time subtracted.
   Tree cosine{{op(Symbol::Mul), k(1.0), op(Symbol::Cos), op(Symbol::Add), op(Symbol::SegmentId),
                op(Symbol::Time)}};
