@@ -18,5 +18,6 @@ void add_show_command(CLI::App& app, CommandRun& run);
 void add_eval_command(CLI::App& app, CommandRun& run);
 void add_evolve_command(CLI::App& app, CommandRun& run);
 void add_experiment_command(CLI::App& app, CommandRun& run);
+void add_report_command(CLI::App& app, CommandRun& run);
 
 }  // namespace snakebot::app

@@ -23,6 +23,7 @@ endfunction()
 snakebot_add_unit_tests(common_tests common snakebot_common)
 snakebot_add_unit_tests(worker_tests worker snakebot_worker)
 snakebot_add_unit_tests(master_tests master snakebot_master)
+snakebot_add_unit_tests(report_tests report snakebot_report)
 
 # Multi-rank tests: each file in tests/mpi is one program, run under mpiexec once per rank count.
 function(snakebot_add_mpi_test name src)
@@ -49,3 +50,13 @@ snakebot_add_unit_tests(app_tests app snakebot_master)
 if(SNAKEBOT_FUZZ)
   add_subdirectory(fuzz)
 endif()
+
+# Real Slurm tests (tests/slurm/): each starts a single-node cluster (munged, slurmctld, slurmd) in a
+# scratch folder and stops it by PID. They skip (exit 77) only where Slurm cannot be installed.
+# One at a time: they share the cluster's ports.
+foreach(slurm_test run_mpi_job sbatch_scripts)
+  add_test(NAME slurm_${slurm_test}
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/${slurm_test}_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(slurm_${slurm_test} PROPERTIES LABELS slurm TIMEOUT 300 SKIP_RETURN_CODE 77
+    RESOURCE_LOCK slurm_cluster ENVIRONMENT "${SNAKEBOT_MPI_ENV}")
+endforeach()
