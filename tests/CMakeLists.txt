@@ -17,7 +17,13 @@ function(snakebot_add_unit_tests name dir)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   add_dependencies(${name} snakebot)
   snakebot_target_options(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # SNAKEBOT_TEST_LABELS, if set, labels every test of the executable (e.g. "app": tests that
+  # start snakebot under mpirun, which CI's sanitizer pass runs without leak checks).
+  set(props TIMEOUT 300)
+  if(SNAKEBOT_TEST_LABELS)
+    list(APPEND props LABELS ${SNAKEBOT_TEST_LABELS})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${props})
 endfunction()
 
 snakebot_add_unit_tests(common_tests common snakebot_common)
@@ -44,7 +50,9 @@ snakebot_add_mpi_test(mpi_roundtrip_test mpi/roundtrip_test.cpp 2)
 snakebot_add_mpi_test(mpi_dispatch_test mpi/dispatch_test.cpp 2 4)
 
 # End-to-end tests of the snakebot executable (evolve, resume, signals, ranks).
+set(SNAKEBOT_TEST_LABELS app)
 snakebot_add_unit_tests(app_tests app snakebot_master)
+unset(SNAKEBOT_TEST_LABELS)
 
 # libFuzzer targets (tests/fuzz/), run for a bounded time by scripts/fuzz.sh.
 if(SNAKEBOT_FUZZ)

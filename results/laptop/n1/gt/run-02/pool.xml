@@ -1,0 +1,117 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genomes version="1">
+  <genome version="1" fitness="56.293793410299806">
+    <lrf orientation="94" range="36" threshold="132" />
+    <horizontal>
+      <sin>
+        <add>
+          <time />
+          <segment_id />
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <cos>
+        <sub>
+          <adf />
+          <time />
+        </sub>
+      </cos>
+    </vertical>
+  </genome>
+  <genome version="1" fitness="56.293793410299806">
+    <lrf orientation="94" range="36" threshold="132" />
+    <horizontal>
+      <sin>
+        <add>
+          <time />
+          <segment_id />
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <cos>
+        <sub>
+          <adf />
+          <time />
+        </sub>
+      </cos>
+    </vertical>
+  </genome>
+  <genome version="1" fitness="56.293793410299806">
+    <lrf orientation="94" range="36" threshold="132" />
+    <horizontal>
+      <sin>
+        <add>
+          <time />
+          <segment_id />
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <cos>
+        <sub>
+          <adf />
+          <time />
+        </sub>
+      </cos>
+    </vertical>
+  </genome>
+  <genome version="1" fitness="56.293793410299806">
+    <lrf orientation="94" range="36" threshold="132" />
+    <horizontal>
+      <sin>
+        <add>
+          <time />
+          <segment_id />
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <cos>
+        <sub>
+          <adf />
+          <time />
+        </sub>
+      </cos>
+    </vertical>
+  </genome>
+  <genome version="1" fitness="56.293793410299806">
+    <lrf orientation="94" range="36" threshold="132" />
+    <horizontal>
+      <sin>
+        <add>
+          <time />
+          <segment_id />
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <cos>
+        <sub>
+          <adf />
+          <time />
+        </sub>
+      </cos>
+    </vertical>
+  </genome>
+  <genome version="1" fitness="56.293793410299806">
+    <lrf orientation="94" range="36" threshold="132" />
+    <horizontal>
+      <sin>
+        <add>
+          <time />
+          <segment_id />
+        </add>
+      </sin>
+    </horizontal>
+    <vertical>
+      <cos>
+        <sub>
+          <adf />
+          <time />
+        </sub>
+      </cos>
+    </vertical>
+  </genome>
+</genomes>
