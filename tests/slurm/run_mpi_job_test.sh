@@ -15,6 +15,8 @@ start=$SECONDS
 
 slurm_cluster_install || exit $?
 scratch=$(mktemp -d /tmp/snakebot-slurm-test.XXXXXX)
+# munged runs as user munge and must reach the cluster folder inside.
+chmod 0755 "$scratch"
 # shellcheck disable=SC2317  # called through the EXIT trap
 cleanup() {
   local pids pid

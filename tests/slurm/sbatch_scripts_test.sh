@@ -22,6 +22,8 @@ start=$SECONDS
 
 slurm_cluster_install || exit $?
 scratch=$(mktemp -d /tmp/snakebot-sbatch-test.XXXXXX)
+# munged runs as user munge and must reach the cluster folder inside.
+chmod 0755 "$scratch"
 failed=0
 fail() { echo "FAIL: $*"; failed=1; }
 # shellcheck disable=SC2317  # called through the EXIT trap

@@ -49,6 +49,20 @@ _slurm_until() {
   done
 }
 
+# A TCP port nobody listens on (and not $1), from 20000..59999.
+_slurm_free_port() {
+  local port _
+  for _ in $(seq 1 50); do
+    port=$((20000 + (RANDOM * 32768 + RANDOM) % 40000))
+    [ "$port" != "${1:-}" ] || continue
+    if ! (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null; then
+      echo "$port"
+      return 0
+    fi
+  done
+  return 1
+}
+
 _slurm_node_idle() { [ "$(sinfo -h -N -o %T 2>/dev/null | head -n1)" = "idle" ]; }
 
 slurm_cluster_start() {
@@ -59,36 +73,52 @@ slurm_cluster_start() {
   SLURM_CLUSTER_DIR=$dir
   : >"$dir/pids"
 
-  # munge: a key (owned munge:munge, 0400), its run folder, the daemon as user munge.
+  # munge: a key (owned munge:munge, 0400) and our own munged as user munge, with its socket,
+  # PID, log and seed files in DIR/munge, so that clusters of concurrent tests never share one.
   if [ ! -s /etc/munge/munge.key ]; then
     mungekey --create --keyfile=/etc/munge/munge.key
   fi
   chown munge:munge /etc/munge/munge.key
   chmod 0400 /etc/munge/munge.key
-  install -d -o munge -g munge -m 0755 /run/munge
-  if ! munge -n 2>/dev/null | unmunge >/dev/null 2>&1; then
-    setpriv --reuid=munge --regid=munge --init-groups /usr/sbin/munged || {
-      _slurm_log "munged did not start"
-      return 1
-    }
-    _slurm_until 10 test -s /run/munge/munged.pid || { _slurm_log "munged wrote no PID file"; return 1; }
-    echo "munged $(cat /run/munge/munged.pid)" >>"$dir/pids"
-    _slurm_until 10 bash -c 'munge -n | unmunge' || { _slurm_log "munge -n | unmunge fails"; return 1; }
+  # munged refuses a socket folder that is not its own, and needs to reach it.
+  chmod 0755 "$dir"
+  if ! setpriv --reuid=munge --regid=munge --clear-groups test -x "$dir"; then
+    _slurm_log "user munge cannot reach $dir (make its parent folders world-searchable)"
+    return 1
   fi
+  install -d -o munge -g munge -m 0755 "$dir/munge"
+  local socket="$dir/munge/munge.socket"
+  setpriv --reuid=munge --regid=munge --init-groups /usr/sbin/munged --socket="$socket" \
+    --pid-file="$dir/munge/munged.pid" --log-file="$dir/munge/munged.log" \
+    --seed-file="$dir/munge/munged.seed" --key-file=/etc/munge/munge.key || {
+    _slurm_log "munged did not start: $(tail -n 5 "$dir/munge/munged.log" 2>/dev/null)"
+    return 1
+  }
+  _slurm_until 10 test -s "$dir/munge/munged.pid" || { _slurm_log "munged wrote no PID file"; return 1; }
+  echo "munged $(cat "$dir/munge/munged.pid")" >>"$dir/pids"
+  _slurm_until 10 bash -c "munge -S '$socket' -n | unmunge -S '$socket'" || {
+    _slurm_log "munge -n | unmunge fails on $socket"
+    return 1
+  }
 
-  # slurm.conf: the keys of the notes; ports away from the defaults so that a real cluster's
-  # daemons on this machine are not disturbed.
-  local node
+  # slurm.conf: the keys of the notes; free ports of our own, so that neither a real cluster's
+  # daemons nor a concurrent test's are disturbed.
+  local node ctld_port slurmd_port
   node="$(slurmd -C | head -n1)"
+  if ! ctld_port=$(_slurm_free_port) || ! slurmd_port=$(_slurm_free_port "$ctld_port"); then
+    _slurm_log "no free TCP port found"
+    return 1
+  fi
   cat >"$dir/slurm.conf" <<CONF
 ClusterName=snakebot-test
 SlurmctldHost=$(hostname -s)(127.0.0.1)
-SlurmctldPort=${SLURM_TEST_CTLD_PORT:-16817}
-SlurmdPort=${SLURM_TEST_SLURMD_PORT:-16818}
+SlurmctldPort=$ctld_port
+SlurmdPort=$slurmd_port
 SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
 CredType=cred/munge
+AuthInfo=socket=$socket
 MpiDefault=pmix
 ProctrackType=proctrack/linuxproc
 TaskPlugin=task/none
@@ -118,7 +148,7 @@ CONF
   echo "slurmctld $!" >>"$dir/pids"
   slurmd -D -f "$SLURM_CONF" >"$dir/log/slurmd.out" 2>&1 &
   echo "slurmd $!" >>"$dir/pids"
-  if ! _slurm_until 30 _slurm_node_idle; then
+  if ! _slurm_until 30 _slurm_node_idle || ! _slurm_alive "$(awk '$1 == "slurmctld" {print $2}' "$dir/pids")"; then
     _slurm_log "the node did not become idle within 30 s; logs in $dir/log:"
     tail -n 20 "$dir"/log/*.log "$dir"/log/*.out >&2 || true
     return 1
