@@ -10,8 +10,9 @@
 #   slurm_job_field ID FIELD    one field of `scontrol show job` (JobState, ExitCode, Restarts ...)
 # Run directly for a manual cluster:  tests/slurm/slurm_cluster.sh start DIR | stop DIR
 #
-# Everything it starts is recorded in DIR/pids and stopped by PID; a munged that was already
-# running is used and left alone.
+# Everything it starts is recorded in DIR/pids and stopped by PID. Each cluster has its own munged
+# (socket in DIR/munge) and its own free ports, so that concurrent test runs never share a daemon.
+# DIR's parent folders must be searchable by user munge.
 
 SLURM_CLUSTER_SKIP=77
 _slurm_here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
