@@ -50,13 +50,16 @@ _slurm_until() {
   done
 }
 
-# A TCP port nobody listens on (and not $1), from 20000..59999.
+# A TCP port no socket uses (and not $1), below the kernel's ephemeral range (so that no outgoing
+# connection takes it meanwhile), from 10000 up.
 _slurm_free_port() {
-  local port _
+  local low _ port
+  low=$(awk '{print $1}' /proc/sys/net/ipv4/ip_local_port_range 2>/dev/null || echo 32768)
+  [ "$low" -gt 12000 ] || low=32768
   for _ in $(seq 1 50); do
-    port=$((20000 + (RANDOM * 32768 + RANDOM) % 40000))
+    port=$((10000 + (RANDOM * 32768 + RANDOM) % (low - 10000)))
     [ "$port" != "${1:-}" ] || continue
-    if ! (exec 3<>"/dev/tcp/127.0.0.1/$port") 2>/dev/null; then
+    if ! ss -Htan 2>/dev/null | awk '{print $4}' | grep -q ":$port\$"; then
       echo "$port"
       return 0
     fi
