@@ -63,7 +63,9 @@ FigureResult render_gnuplot(const fs::path& script, const fs::path& png, Renderi
                 script.parent_path().string();
     return r;
   }
-  const fs::path errors = script.parent_path() / (script.stem().string() + ".gnuplot-errors.txt");
+  // Absolute: the command below runs gnuplot from the script's folder.
+  const fs::path errors =
+      fs::absolute(script.parent_path() / (script.stem().string() + ".gnuplot-errors.txt"));
   std::error_code ec;
   fs::remove(png, ec);
   const std::string command = "cd " + shell_quote(script.parent_path().string()) + " && gnuplot " +
