@@ -1,20 +1,47 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <genome version="1">
-  <lrf orientation="94" range="36" threshold="132" />
+  <lrf orientation="190" range="6" threshold="51" />
   <horizontal>
-    <sin>
+    <mul>
+      <sin>
+        <add>
+          <time />
+          <segment_id />
+        </add>
+      </sin>
       <add>
         <time />
-        <segment_id />
+        <cos>
+          <cos>
+            <sub>
+              <lrf />
+              <pi />
+            </sub>
+          </cos>
+        </cos>
       </add>
-    </sin>
+    </mul>
   </horizontal>
   <vertical>
-    <cos>
-      <sub>
-        <adf />
-        <time />
-      </sub>
-    </cos>
+    <mul>
+      <cos>
+        <sub>
+          <adf />
+          <time />
+        </sub>
+      </cos>
+      <add>
+        <mul>
+          <time />
+          <const value="0.7127255147784832" />
+        </mul>
+        <sin>
+          <div>
+            <pi />
+            <pi />
+          </div>
+        </sin>
+      </add>
+    </mul>
   </vertical>
 </genome>
