@@ -1,5 +1,5 @@
-// `snakebot evolve` end to end on configs/smoke.toml: the run folder, identical results for 1, 2
-// and 3 ranks, SIGKILL + resume and SIGTERM + resume identical to an uninterrupted run, and the
+// `snakebot evolve` end to end on configs/smoke.toml: the run folder, identical results for 1-4
+// ranks, SIGKILL + resume and SIGTERM + resume identical to an uninterrupted run, and the
 // errors (exit code 2) for bad configs and checkpoints.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -71,9 +71,9 @@ TEST(Evolve, FinishesAndWritesTheRunFolder) {
   EXPECT_THAT(read_file(dir + "/log.txt"), HasSubstr("stage 2 gen"));
 }
 
-TEST(Evolve, IdenticalForOneTwoAndThreeRanks) {
+TEST(Evolve, IdenticalForOneTwoThreeAndFourRanks) {
   const std::string base = scratch_dir("ranks");
-  for (int ranks : {2, 3}) {
+  for (int ranks : {2, 3, 4}) {
     const std::string dir = base + "/np" + std::to_string(ranks);
     const CommandResult r = run_command(snakebot_command(evolve(dir), ranks));
     ASSERT_EQ(r.exit_code, 0) << r.output;
