@@ -24,7 +24,7 @@ struct EvalOptions {
   std::string genome_path;
   std::string scene = "plain";
   bool rough = false;
-  std::uint64_t map_seed = 0;
+  std::uint64_t map_seed = 1;  // the default map of evolution runs (fitness.map_seed)
   std::uint64_t trial_seed = 0;
   int trials = 1;
   std::string trajectory_path;

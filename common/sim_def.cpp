@@ -56,7 +56,8 @@ PhysicsDef read_physics(TableReader& r) {
   p.solver_iterations = read_int(r, "solver_iterations", d.solver_iterations, 1, 1000);
   p.control_step_s = r.real("control_step_s", d.control_step_s, 1e-3, 1.0);
   p.substeps_per_control = read_int(r, "substeps_per_control", d.substeps_per_control, 1, 1000);
-  p.trial_duration_s = r.real("trial_duration_s", d.trial_duration_s, 0.0, 3600.0);
+  // At least one control step: a trial of zero length has no fitness to measure.
+  p.trial_duration_s = r.real("trial_duration_s", d.trial_duration_s, p.control_step_s, 3600.0);
   p.initial_pose_noise_m = r.real("initial_pose_noise_m", d.initial_pose_noise_m, 0.0, 0.01);
   p.max_joint_gap_m = r.real("max_joint_gap_m", d.max_joint_gap_m, 1e-6, 10.0);
   p.max_speed_m_s = r.real("max_speed_m_s", d.max_speed_m_s, 1e-3, 1e6);

@@ -43,7 +43,7 @@ Experiment read_experiment(const std::string& path, const std::string& out,
   // [experiment] keys are checked below, together with approaches (a list TableReader lacks).
   const toml::array* names = t["experiment"]["approaches"].as_array();
   TableReader configs = root.sub("configs");
-  // Approaches default to the configs' order: canonical, seeding, gt where present.
+  // experiment.approaches is required: it fixes the task order (the Slurm array index).
   if (names != nullptr) {
     for (const auto& n : *names) {
       const auto s = n.value<std::string>();
