@@ -9,7 +9,7 @@ function(snakebot_target_options target)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
   if(SNAKEBOT_SANITIZE)
-    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -g
       -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
