@@ -1,4 +1,5 @@
 #include "report/figure6.hpp"
+#include "support/files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,12 +16,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 TEST(Figure6, WritesTrajectoryMapAndPng) {
   const fs::path dir = fs::temp_directory_path() / ("snakebot-fig6-" + std::to_string(::getpid()));

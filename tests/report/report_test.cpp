@@ -1,6 +1,7 @@
 // The report over synthetic experiment folders written here: Table 2 values, the Markdown and CSV
 // files, Figure 5, and a partial experiment.
 #include "report/report.hpp"
+#include "support/files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,17 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
-void spit(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-}
+using testing::spit;
 
 // A run whose stage-2 best fitness climbs linearly from `start` to `final_best` over `gens`
 // generations, after `stage1` sensorless generations.

@@ -1,6 +1,7 @@
 // The simulation-backed parts of the report on real genomes: best.xml reading, Figure 6 over the
 // corridor map, robustness on unseen maps, and the Eq. 1 check in report.md.
 #include "report/simulation.hpp"
+#include "support/files.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,17 +17,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
-void spit(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
-}
+using testing::spit;
 
 void write_run(const fs::path& dir, double best, const std::string& genome_file) {
   spit(dir / "summary.json",
