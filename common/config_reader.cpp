@@ -9,7 +9,9 @@
 namespace snakebot {
 
 namespace {
-long line_of(const toml::node& n) { return static_cast<long>(n.source().begin.line); }
+long line_of(const toml::node& n) {
+  return static_cast<long>(n.source().begin.line);
+}
 
 std::string describe_parse_error(const toml::parse_error& e, const std::string& source) {
   return located(source, static_cast<long>(e.source().begin.line), std::string(e.description()));
@@ -37,20 +39,20 @@ toml::table parse_toml_text(std::string_view text, const std::string& source) {
 void apply_override(toml::table& table, std::string_view assignment) {
   const auto eq = assignment.find('=');
   const std::string where = "--set " + std::string(assignment);
-  if (eq == std::string_view::npos || eq == 0)
-    throw InputError(where + ": expected key=value");
+  if (eq == std::string_view::npos || eq == 0) throw InputError(where + ": expected key=value");
   std::string key(assignment.substr(0, eq));
   std::string value(assignment.substr(eq + 1));
   key.erase(std::remove_if(key.begin(), key.end(), ::isspace), key.end());
   // Parse the value as TOML; a bare word that is not TOML is taken as a string.
   toml::table parsed;
   try {
-    parsed = toml::parse("v = " + value, std::string_view("--set"));
+    parsed = toml::parse("v = " + value, std::string_view(where));
   } catch (const toml::parse_error&) {
     try {
       std::string quoted = "v = \"";
-      for (char c : value) quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
-      parsed = toml::parse(quoted + "\"", std::string_view("--set"));
+      for (char c : value)
+        quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+      parsed = toml::parse(quoted + "\"", std::string_view(where));
     } catch (const toml::parse_error& e) {
       throw InputError(where + ": " + std::string(e.description()));
     }
@@ -60,10 +62,12 @@ void apply_override(toml::table& table, std::string_view assignment) {
   std::size_t start = 0;
   while (true) {
     const auto dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string part =
+        key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     if (part.empty()) throw InputError(where + ": empty key component");
     if (dot == std::string::npos) {
-      t->insert_or_assign(part, *parsed.get("v"));
+      // Moved, not copied: a copy would lose the node's source ("--set ..."), used in errors.
+      t->insert_or_assign(part, std::move(*parsed.get("v")));
       return;
     }
     toml::node* next = t->get(part);
@@ -88,10 +92,15 @@ std::string TableReader::full_key(std::string_view key) const {
   return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
 }
 
+std::string TableReader::where(const toml::node* n, const std::string& what) const {
+  // A value given on the command line (apply_override) carries "--set ..." as its source.
+  if (n != nullptr && n->source().path && n->source().path->rfind("--set ", 0) == 0)
+    return *n->source().path + ": " + what;
+  return located(source_, n != nullptr ? line_of(*n) : 0, what);
+}
+
 void TableReader::fail(std::string_view key, const std::string& what) const {
-  const toml::node* n = table_->get(key);
-  const long line = n != nullptr ? line_of(*n) : 0;
-  throw InputError(located(source_, line, "key \"" + full_key(key) + "\" " + what));
+  throw InputError(where(table_->get(key), "key \"" + full_key(key) + "\" " + what));
 }
 
 const toml::node* TableReader::find(std::string_view key) {
@@ -175,7 +184,7 @@ TableReader TableReader::sub(std::string_view key) {
 void TableReader::finish() const {
   for (const auto& [k, node] : *table_) {
     if (std::find(read_.begin(), read_.end(), k.str()) == read_.end())
-      throw InputError(located(source_, line_of(node), "unknown key \"" + full_key(k.str()) + "\""));
+      throw InputError(where(&node, "unknown key \"" + full_key(k.str()) + "\""));
   }
 }
 

@@ -4,12 +4,12 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
-#include <vector>
 #include <initializer_list>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -47,7 +47,8 @@ class TableReader {
     for (const auto& [name, value] : options)
       if (name == got) return value;
     std::string names;
-    for (const auto& [name, value] : options) names += (names.empty() ? "" : ", ") + std::string(name);
+    for (const auto& [name, value] : options)
+      names += (names.empty() ? "" : ", ") + std::string(name);
     fail(key, "must be one of " + names + ", not \"" + got + "\"");
   }
 
@@ -65,6 +66,8 @@ class TableReader {
 
  private:
   const toml::node* find(std::string_view key);
+  // "file:line: what", or "--set key=value: what" for a value from the command line.
+  std::string where(const toml::node* n, const std::string& what) const;
   std::string full_key(std::string_view key) const;
 
   const toml::table* table_;
@@ -72,7 +75,7 @@ class TableReader {
   std::string prefix_;
   std::vector<std::string> read_;
   std::shared_ptr<toml::table> root_effective_;  // shared by a reader and its sub-readers
-  toml::table* effective_;                         // this reader's table inside it
+  toml::table* effective_;                       // this reader's table inside it
 };
 
 }  // namespace snakebot

@@ -78,5 +78,18 @@ TEST(ConfigReader, OverridesSetNestedValues) {
   EXPECT_THROW(apply_override(t, "novalue"), InputError);
 }
 
+TEST(ConfigReader, ErrorsInOverridesNameTheOverride) {
+  toml::table t = parse_toml_text("[gp]\nsize = 3\n", "c.toml");
+  apply_override(t, "gp.bogus=1");
+  apply_override(t, "gp.rate=7");
+  TableReader r(t, "c.toml");
+  TableReader gp = r.sub("gp");
+  gp.integer("size", 0, 0, 10);
+  EXPECT_THAT(input_error_of([&] { gp.real("rate", 0, 0, 1); }),
+              ::testing::StartsWith("--set gp.rate=7: key \"gp.rate\" = 7 is out of range"));
+  gp.real("rate", 0, 0, 10);
+  EXPECT_EQ(input_error_of([&] { gp.finish(); }), "--set gp.bogus=1: unknown key \"gp.bogus\"");
+}
+
 }  // namespace
 }  // namespace snakebot
