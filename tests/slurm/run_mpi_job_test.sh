@@ -14,26 +14,7 @@ source "$here/slurm_cluster.sh"
 start=$SECONDS
 
 slurm_cluster_install || exit $?
-scratch=$(mktemp -d /tmp/snakebot-slurm-test.XXXXXX)
-# munged runs as user munge and must reach the cluster folder inside.
-chmod 0755 "$scratch"
-# shellcheck disable=SC2317  # called through the EXIT trap
-cleanup() {
-  local pids pid
-  pids=$(awk '{print $2}' "$scratch/cluster/pids" 2>/dev/null)
-  slurm_cluster_stop "$scratch/cluster"
-  for pid in $pids; do
-    if _slurm_alive "$pid"; then
-      echo "FAIL: daemon $pid is still running after the teardown"
-      failed=1
-    fi
-  done
-  if [ "${failed:-0}" -eq 0 ]; then rm -rf "$scratch"; else echo "kept $scratch for inspection"; fi
-  exit "${failed:-1}"
-}
-trap cleanup EXIT
-failed=0
-fail() { echo "FAIL: $*"; failed=1; }
+slurm_test_scratch snakebot-slurm-test
 slurm_cluster_start "$scratch/cluster" || { failed=1; exit 1; }
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 cd "$scratch"

@@ -21,26 +21,7 @@ source "$root/slurm/lib.sh"
 start=$SECONDS
 
 slurm_cluster_install || exit $?
-scratch=$(mktemp -d /tmp/snakebot-sbatch-test.XXXXXX)
-# munged runs as user munge and must reach the cluster folder inside.
-chmod 0755 "$scratch"
-failed=0
-fail() { echo "FAIL: $*"; failed=1; }
-# shellcheck disable=SC2317  # called through the EXIT trap
-cleanup() {
-  local pids pid
-  pids=$(awk '{print $2}' "$scratch/cluster/pids" 2>/dev/null)
-  slurm_cluster_stop "$scratch/cluster"
-  for pid in $pids; do
-    if _slurm_alive "$pid"; then
-      echo "FAIL: daemon $pid is still running after the teardown"
-      failed=1
-    fi
-  done
-  if [ "$failed" -eq 0 ] && [ -z "${KEEP_SCRATCH:-}" ]; then rm -rf "$scratch"; else echo "kept $scratch for inspection"; fi
-  exit "$failed"
-}
-trap cleanup EXIT
+slurm_test_scratch snakebot-sbatch-test
 slurm_cluster_start "$scratch/cluster" || { failed=1; exit 1; }
 cd "$scratch"
 export SNAKEBOT="$build/app/snakebot" SNAKEBOT_HOME="$root"

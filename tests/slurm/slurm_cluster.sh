@@ -229,3 +229,29 @@ if [ "${BASH_SOURCE[0]}" = "$0" ]; then
     *) echo "usage: $0 start DIR | stop DIR" >&2; exit 2 ;;
   esac
 fi
+
+# For test scripts: makes $scratch (under /tmp, named after PREFIX; mode 0755 because munged runs
+# as user munge and must reach the cluster folder inside), sets failed=0 and fail(), and on exit
+# stops the cluster in $scratch/cluster, fails if one of its daemons survived, and removes
+# $scratch unless a check failed or KEEP_SCRATCH is set. The script's exit code is $failed.
+slurm_test_scratch() {
+  scratch=$(mktemp -d "/tmp/$1.XXXXXX")
+  chmod 0755 "$scratch"
+  failed=0
+  trap _slurm_test_cleanup EXIT
+}
+fail() { echo "FAIL: $*"; failed=1; }
+# shellcheck disable=SC2317  # called through the EXIT trap
+_slurm_test_cleanup() {
+  local pids pid
+  pids=$(awk '{print $2}' "$scratch/cluster/pids" 2>/dev/null)
+  slurm_cluster_stop "$scratch/cluster"
+  for pid in $pids; do
+    if _slurm_alive "$pid"; then
+      echo "FAIL: daemon $pid is still running after the teardown"
+      failed=1
+    fi
+  done
+  if [ "$failed" -eq 0 ] && [ -z "${KEEP_SCRATCH:-}" ]; then rm -rf "$scratch"; else echo "kept $scratch for inspection"; fi
+  exit "$failed"
+}
