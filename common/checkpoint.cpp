@@ -14,6 +14,7 @@
 
 #include "common/errors.hpp"
 #include "common/genome_xml.hpp"
+#include "common/parse_number.hpp"
 
 namespace snakebot {
 
@@ -25,13 +26,12 @@ constexpr std::string_view kDigestMark = "<!-- snakebot-checkpoint-digest ";
 const GenomeRules kCheckpointRules{Sensing::On, TreeLimits{1 << 20, std::size_t{1} << 30}};
 
 template <class T>
-T parse_number(std::string_view text, const std::string& what, const std::string& source) {
-  T v{};
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size() || text.empty())
+T number(std::string_view text, const std::string& what, const std::string& source) {
+  const std::optional<T> v = parse_number<T>(text);
+  if (!v)
     throw InputError(source + ": " + what + " = \"" + std::string(text.substr(0, 40)) +
                      "\" is not a valid number");
-  return v;
+  return *v;
 }
 
 void append_genomes(pugi::xml_node parent, const std::vector<Genome>& genomes,
@@ -46,8 +46,7 @@ void read_genomes(const pugi::xml_node& parent, const std::string& text, const s
                   std::vector<Genome>& genomes, std::vector<double>& fitness) {
   for (pugi::xml_node g : parent.children("genome")) {
     genomes.push_back(genome_from_node(g, source, text, kCheckpointRules));
-    fitness.push_back(
-        parse_number<double>(g.attribute("fitness").value(), "genome fitness", source));
+    fitness.push_back(number<double>(g.attribute("fitness").value(), "genome fitness", source));
   }
 }
 
@@ -126,10 +125,9 @@ CheckpointState checkpoint_from_text(const std::string& text, const std::string&
     throw InputError(source + ": not a version-1 snakebot checkpoint");
   CheckpointState s;
   const pugi::xml_node state = required(root, "state", source);
-  s.stage = parse_number<std::uint32_t>(state.attribute("stage").value(), "stage", source);
+  s.stage = number<std::uint32_t>(state.attribute("stage").value(), "stage", source);
   if (s.stage != 1 && s.stage != 2) throw InputError(source + ": stage must be 1 or 2");
-  s.generation =
-      parse_number<std::uint32_t>(state.attribute("generation").value(), "generation", source);
+  s.generation = number<std::uint32_t>(state.attribute("generation").value(), "generation", source);
   const auto terrain = terrain_from_name(state.attribute("terrain").value());
   if (!terrain) throw InputError(source + ": unknown terrain in <state>");
   s.terrain = *terrain;
@@ -138,15 +136,13 @@ CheckpointState checkpoint_from_text(const std::string& text, const std::string&
     throw InputError(source + ": unknown run status");
   s.status = status == "finished" ? RunStatus::Finished : RunStatus::Running;
   s.evaluations =
-      parse_number<std::uint64_t>(state.attribute("evaluations").value(), "evaluations", source);
+      number<std::uint64_t>(state.attribute("evaluations").value(), "evaluations", source);
   s.simulations =
-      parse_number<std::uint64_t>(state.attribute("simulations").value(), "simulations", source);
-  s.operator_give_ups = parse_number<std::uint64_t>(state.attribute("operator_give_ups").value(),
-                                                    "operator_give_ups", source);
-  s.wall_seconds =
-      parse_number<double>(state.attribute("wall_seconds").value(), "wall_seconds", source);
-  s.best_fitness =
-      parse_number<double>(state.attribute("best_fitness").value(), "best_fitness", source);
+      number<std::uint64_t>(state.attribute("simulations").value(), "simulations", source);
+  s.operator_give_ups = number<std::uint64_t>(state.attribute("operator_give_ups").value(),
+                                              "operator_give_ups", source);
+  s.wall_seconds = number<double>(state.attribute("wall_seconds").value(), "wall_seconds", source);
+  s.best_fitness = number<double>(state.attribute("best_fitness").value(), "best_fitness", source);
   s.config_text = required(root, "config", source).text().get();
   read_genomes(required(root, "population", source), body, source, s.population, s.fitness);
   read_genomes(required(root, "pool", source), body, source, s.pool, s.pool_fitness);
@@ -166,10 +162,10 @@ CheckpointState checkpoint_from_text(const std::string& text, const std::string&
     const auto ts = trial_status_from_name(st);
     if (!key_from_hex(key, e.genome) || !k || !t || !ts)
       throw InputError(source + ": malformed cache entry \"" + line.substr(0, 80) + "\"");
-    e.scene = SceneSpec{*k, *t, parse_number<std::uint64_t>(map, "cache map seed", source)};
-    e.trial_seed = parse_number<std::uint64_t>(seed, "cache trial seed", source);
+    e.scene = SceneSpec{*k, *t, number<std::uint64_t>(map, "cache map seed", source)};
+    e.trial_seed = number<std::uint64_t>(seed, "cache trial seed", source);
     e.status = *ts;
-    e.fitness = parse_number<double>(fit, "cache fitness", source);
+    e.fitness = number<double>(fit, "cache fitness", source);
     s.cache.push_back(e);
   }
   return s;

@@ -5,6 +5,7 @@
 
 #include "common/errors.hpp"
 #include "common/genome_xml.hpp"
+#include "common/parse_number.hpp"
 
 namespace snakebot {
 
@@ -55,12 +56,11 @@ const std::string& field(const Header& h, std::string_view key, const std::strin
 template <class T>
 T number(const Header& h, std::string_view key, const std::string& source) {
   const std::string& text = field(h, key, source);
-  T v{};
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc() || end != text.data() + text.size())
+  const std::optional<T> v = parse_number<T>(text);
+  if (!v)
     throw InputError(source + ": field \"" + std::string(key) + "\" = \"" + text +
                      "\" is not a number");
-  return v;
+  return *v;
 }
 
 }  // namespace
