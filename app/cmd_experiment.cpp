@@ -12,6 +12,7 @@
 #include "common/checkpoint.hpp"
 #include "common/errors.hpp"
 #include "common/stop_signal.hpp"
+#include "common/text_file.hpp"
 #include "master/evolution.hpp"
 #include "master/experiment.hpp"
 
@@ -37,20 +38,16 @@ bool run_finished(const std::string& dir) {
 }
 
 // The experiment folder remembers its design: running it again with another design is refused.
+// Array tasks of one experiment start at the same moment: exactly one of them writes the file,
+// the others compare against it.
 void check_or_write_design(const Experiment& e, const std::string& out) {
   fs::create_directories(out);
-  const fs::path file = fs::path(out) / "experiment.toml";
-  if (fs::exists(file)) {
-    std::ifstream in(file);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    if (ss.str() != e.effective_text)
-      throw InputError(file.string() +
-                       ": this folder holds an experiment with another design; "
-                       "use another --out, or the same config and --set options as before");
-    return;
-  }
-  write_file_atomically(file.string(), e.effective_text);
+  const std::string file = (fs::path(out) / "experiment.toml").string();
+  if (write_file_if_absent(file, e.effective_text) == PublishOutcome::Written) return;
+  if (read_text_file(file) != e.effective_text)
+    throw InputError(file +
+                     ": this folder holds an experiment with another design; "
+                     "use another --out, or the same config and --set options as before");
 }
 
 int run_tasks(const ExperimentArgs& a, const Experiment& e, JobRunner& runner) {

@@ -1,20 +1,15 @@
 #include "common/checkpoint.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
-#include <cerrno>
 #include <charconv>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <pugixml.hpp>
 #include <sstream>
 
 #include "common/errors.hpp"
 #include "common/genome_xml.hpp"
 #include "common/parse_number.hpp"
+#include "common/text_file.hpp"
 
 namespace snakebot {
 
@@ -171,49 +166,20 @@ CheckpointState checkpoint_from_text(const std::string& text, const std::string&
   return s;
 }
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  if (fd < 0) throw RuntimeFailure("cannot write " + tmp + ": " + std::strerror(errno));
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      const std::string err = std::strerror(errno);
-      ::close(fd);
-      throw RuntimeFailure("cannot write " + tmp + ": " + err);
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  // fsync before rename: after a crash the new name never points at unwritten data.
-  if (::fsync(fd) != 0 || ::close(fd) != 0)
-    throw RuntimeFailure("cannot flush " + tmp + ": " + std::strerror(errno));
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw RuntimeFailure("cannot rename " + tmp + " to " + path + ": " + std::strerror(errno));
-}
-
 void write_checkpoint(const std::string& dir, const CheckpointState& s) {
   namespace fs = std::filesystem;
   const fs::path current = fs::path(dir) / kCheckpointFile;
   const fs::path previous = fs::path(dir) / kPreviousCheckpointFile;
   const std::string text = checkpoint_to_text(s);
   // Keep the current checkpoint as the previous one: a copy (never a hard link, so that damage
-  // to one file cannot reach the other) renamed over the old previous one.
-  if (fs::exists(current)) {
-    const fs::path copy = fs::path(dir) / "checkpoint.prev.xml.tmp";
-    fs::copy_file(current, copy, fs::copy_options::overwrite_existing);
-    fs::rename(copy, previous);
-  }
+  // to one file cannot reach the other) written atomically over the old previous one.
+  if (fs::exists(current))
+    write_file_atomically(previous.string(), read_text_file(current.string()));
   write_file_atomically(current.string(), text);
 }
 
 CheckpointState read_checkpoint(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open checkpoint");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return checkpoint_from_text(os.str(), path);
+  return checkpoint_from_text(read_text_file(path), path);
 }
 
 }  // namespace snakebot

@@ -62,7 +62,4 @@ void write_checkpoint(const std::string& dir, const CheckpointState& s);
 // Reads a checkpoint file.
 CheckpointState read_checkpoint(const std::string& path);
 
-// Writes `text` to `path` atomically (temporary file, fsync, rename). RuntimeFailure on error.
-void write_file_atomically(const std::string& path, const std::string& text);
-
 }  // namespace snakebot

@@ -1,22 +1,14 @@
 #include "common/genome_xml.hpp"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <atomic>
-#include <cerrno>
 #include <charconv>
 #include <climits>
 #include <cmath>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
-#include <system_error>
 
 #include "common/errors.hpp"
+#include "common/text_file.hpp"
 
 namespace snakebot {
 
@@ -310,54 +302,6 @@ std::vector<GenomeRecord> read_pool(const ReadContext& ctx, const pugi::xml_node
   return out;
 }
 
-std::string read_text_file(const std::string& path) {
-  std::error_code ec;
-  const auto status = std::filesystem::status(path, ec);
-  if (!ec && !std::filesystem::exists(status))
-    throw InputError(located(path, 0, "cannot open: no such file"));
-  if (ec) throw InputError(located(path, 0, "cannot open: " + ec.message()));
-  // A fifo or a device could block or never end.
-  if (!std::filesystem::is_regular_file(status))
-    throw InputError(located(path, 0, "not a regular file"));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(located(path, 0, std::string("cannot open: ") + std::strerror(errno)));
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(located(path, 0, "cannot read"));
-  return std::move(text).str();
-}
-
-// Writes `text` to `path` through a temporary file in the same folder and a rename, so that a
-// reader never sees a half-written file.
-void write_text_file_atomically(const std::string& path, const std::string& text) {
-  static std::atomic<unsigned> counter{0};
-  const std::string tmp =
-      path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
-  const auto failure = [&](const char* step) {
-    const std::string why = std::strerror(errno);
-    ::unlink(tmp.c_str());
-    return RuntimeFailure(path + ": cannot write (" + step + "): " + why);
-  };
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw failure("open");
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      ::close(fd);
-      throw failure("write");
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) {
-    ::close(fd);
-    throw failure("fsync");
-  }
-  if (::close(fd) != 0) throw failure("close");
-  if (::rename(tmp.c_str(), path.c_str()) != 0) throw failure("rename");
-}
-
 struct StringWriter : pugi::xml_writer {
   std::string out;
   void write(const void* data, std::size_t size) override {
@@ -547,12 +491,12 @@ std::vector<GenomeRecord> read_genome_records_file(const std::string& path,
 }
 
 void write_genome_file(const std::string& path, const Genome& genome) {
-  write_text_file_atomically(path, genome_to_xml(genome));
+  write_file_atomically(path, genome_to_xml(genome));
 }
 
 void write_genomes_file(const std::string& path, const std::vector<Genome>& genomes,
                         const std::vector<double>* fitness) {
-  write_text_file_atomically(path, genomes_to_xml(genomes, fitness));
+  write_file_atomically(path, genomes_to_xml(genomes, fitness));
 }
 
 }  // namespace snakebot

@@ -17,6 +17,7 @@
 #include "common/genome_xml.hpp"
 #include "common/protocol.hpp"
 #include "common/stop_signal.hpp"
+#include "common/text_file.hpp"
 #include "master/breeding.hpp"
 #include "master/population.hpp"
 #include "master/run_folder.hpp"

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <numbers>
 
-#include "common/checkpoint.hpp"
 #include "common/genome_xml.hpp"
 #include "common/infix.hpp"
+#include "common/text_file.hpp"
 
 namespace snakebot {
 

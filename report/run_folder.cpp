@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <sstream>
 
 #include "common/config_reader.hpp"
 #include "common/errors.hpp"
+#include "common/text_file.hpp"
 
 namespace snakebot::report {
 
@@ -43,14 +43,6 @@ std::optional<int> RunRecord::success_generation(double threshold) const {
 }
 
 namespace {
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot be read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // A cursor over JSON text that knows its line for error messages.
 class JsonCursor {
@@ -329,7 +321,8 @@ RunRecord read_run_folder(const fs::path& dir, const std::string& approach, int 
   rec.index = index;
   const fs::path summary = dir / "summary.json";
   try {
-    if (fs::exists(summary)) rec.summary = parse_summary(read_text(summary), summary.string());
+    if (fs::exists(summary))
+      rec.summary = parse_summary(read_text_file(summary.string()), summary.string());
   } catch (const InputError& e) {
     rec.summary.status = RunStatus::Unreadable;
     rec.problem = e.what();
@@ -338,7 +331,7 @@ RunRecord read_run_folder(const fs::path& dir, const std::string& approach, int 
   const fs::path stats = dir / "stats.csv";
   try {
     if (fs::exists(stats))
-      rec.rows = parse_stats_csv(read_text(stats), stats.string());
+      rec.rows = parse_stats_csv(read_text_file(stats.string()), stats.string());
     else if (rec.summary.status == RunStatus::Finished)
       rec.problem = stats.string() + ": missing";
   } catch (const InputError& e) {

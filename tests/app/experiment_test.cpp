@@ -1,6 +1,6 @@
 // `snakebot experiment` on configs/smoke-experiment.toml: every (approach, run) pair in its own
 // folder, seeds derived from the experiment seed, skip-finished on a second invocation, one task
-// alone (the Slurm array's way), and a changed design refused.
+// alone (the Slurm array's way), all tasks at once in one folder, and a changed design refused.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -72,6 +72,29 @@ TEST(Experiment, AnotherDesignInTheSameFolderIsRefused) {
   const CommandResult r = run_command(snakebot_command(cmd + " --set experiment.runs=3"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr("holds an experiment with another design"));
+}
+
+// A Slurm array starts its tasks at the same moment, all in one experiment folder: every task
+// must succeed, whichever of them records the design.
+TEST(Experiment, AllTasksStartedAtOnceInOneFolderSucceed) {
+  const std::string out = scratch_dir("experiment_concurrent") + "/exp";
+  std::string cmd;
+  for (int task = 0; task < 6; ++task)
+    cmd += "( " +
+           snakebot_command("experiment --config " + kSmokeExperiment + " --out " + out +
+                            " --task " + std::to_string(task)) +
+           " > " + out + "-" + std::to_string(task) + ".log 2>&1; echo \"task " +
+           std::to_string(task) + " exit $?\" ) & ";
+  const CommandResult r = run_command(cmd + "wait");
+  for (int task = 0; task < 6; ++task)
+    EXPECT_THAT(r.output, HasSubstr("task " + std::to_string(task) + " exit 0"))
+        << read_file(out + "-" + std::to_string(task) + ".log");
+  for (const char* approach : {"canonical", "seeding", "gt"})
+    for (const char* run : {"run-00", "run-01"})
+      EXPECT_THAT(read_file(out + "/" + approach + "/" + run + "/summary.json"),
+                  HasSubstr("\"status\": \"finished\""));
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr(".tmp")));
 }
 
 }  // namespace
