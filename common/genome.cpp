@@ -25,7 +25,9 @@ int arity(Symbol s) {
   }
 }
 
-std::string_view symbol_name(Symbol s) { return kNames[static_cast<std::size_t>(s)]; }
+std::string_view symbol_name(Symbol s) {
+  return kNames[static_cast<std::size_t>(s)];
+}
 
 std::optional<Symbol> symbol_from_name(std::string_view name) {
   for (std::size_t i = 0; i < kNames.size(); ++i)
@@ -53,7 +55,8 @@ int Tree::depth() const {
     max_depth = std::max(max_depth, level);
     if (!owed.empty()) --owed.back();
     if (arity(n.symbol) > 0) owed.push_back(arity(n.symbol));
-    while (!owed.empty() && owed.back() == 0) owed.pop_back();
+    while (!owed.empty() && owed.back() == 0)
+      owed.pop_back();
   }
   return max_depth;
 }
@@ -64,7 +67,8 @@ int Tree::depth_of(std::size_t index) const {
     if (i == index) return static_cast<int>(owed.size());
     if (!owed.empty()) --owed.back();
     if (arity(nodes[i].symbol) > 0) owed.push_back(arity(nodes[i].symbol));
-    while (!owed.empty() && owed.back() == 0) owed.pop_back();
+    while (!owed.empty() && owed.back() == 0)
+      owed.pop_back();
   }
   return -1;
 }

@@ -39,7 +39,9 @@ int arity(Symbol s);
 std::string_view symbol_name(Symbol s);
 // The symbol of an XML element name, if it is one.
 std::optional<Symbol> symbol_from_name(std::string_view name);
-inline bool is_terminal(Symbol s) { return arity(s) == 0; }
+inline bool is_terminal(Symbol s) {
+  return arity(s) == 0;
+}
 
 // One node; `value` is meaningful for Constant only (and 0 elsewhere).
 struct Node {
@@ -84,10 +86,11 @@ struct LrfChromosome {
 
 // Decoded LRF parameters in their units.
 struct LrfParams {
-  double orientation_rad;  // angle of the ray to the joint's horizontal axis, in the segment's
-                           // horizontal plane; 0 = perpendicular to the body, positive toward the head
-  double range_cm;         // the ray's length
-  double threshold_rad;    // active while the horizontal actuator's angle >= this
+  double
+      orientation_rad;  // angle of the ray to the joint's horizontal axis, in the segment's
+                        // horizontal plane; 0 = perpendicular to the body, positive toward the head
+  double range_cm;      // the ray's length
+  double threshold_rad;  // active while the horizontal actuator's angle >= this
 };
 
 LrfParams decode(const LrfChromosome& c);

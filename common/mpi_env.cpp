@@ -63,8 +63,8 @@ std::optional<Message> receive_polling(int poll_interval_us, long timeout_ms) {
         return std::nullopt;
       return m;
     }
-    if (timeout_ms >= 0 && std::chrono::steady_clock::now() - start >
-                               std::chrono::milliseconds(timeout_ms))
+    if (timeout_ms >= 0 &&
+        std::chrono::steady_clock::now() - start > std::chrono::milliseconds(timeout_ms))
       return std::nullopt;
     std::this_thread::sleep_for(std::chrono::microseconds(poll_interval_us));
   }

@@ -21,7 +21,9 @@ Rng::Rng(std::uint64_t seed) {
 // __extension__: 128-bit products are a GCC/Clang extension that -Wpedantic would flag.
 __extension__ typedef unsigned __int128 Uint128;
 
-static inline std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+static inline std::uint64_t rotl(std::uint64_t x, int k) {
+  return (x << k) | (x >> (64 - k));
+}
 
 Rng::result_type Rng::operator()() {
   const std::uint64_t result = rotl(s_[1] * 5, 7) * 9;
@@ -51,9 +53,13 @@ Rng derive_rng(std::uint64_t seed, std::uint32_t stage, std::uint32_t generation
   return Rng(derive_seed(seed, stage, generation, index, purpose));
 }
 
-double uniform01(Rng& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+double uniform01(Rng& rng) {
+  return static_cast<double>(rng() >> 11) * 0x1.0p-53;
+}
 
-double uniform(Rng& rng, double lo, double hi) { return lo + (hi - lo) * uniform01(rng); }
+double uniform(Rng& rng, double lo, double hi) {
+  return lo + (hi - lo) * uniform01(rng);
+}
 
 std::uint64_t uniform_index(Rng& rng, std::uint64_t n) {
   // Lemire's multiply-and-reject: unbiased without a division in the common case.
@@ -69,6 +75,8 @@ std::uint64_t uniform_index(Rng& rng, std::uint64_t n) {
   return static_cast<std::uint64_t>(m >> 64);
 }
 
-bool bernoulli(Rng& rng, double p) { return uniform01(rng) < p; }
+bool bernoulli(Rng& rng, double p) {
+  return uniform01(rng) < p;
+}
 
 }  // namespace snakebot

@@ -11,10 +11,10 @@ using SegmentValues = Eigen::Array<double, kSegmentCount, 1>;
 
 // The terminal values of one control step, already in the GP's units.
 struct TerminalInputs {
-  double time = 0.0;          // value of the time terminal (rad; see worker's TerminalUnits)
-  SegmentValues segment_id;   // value of segment_ID per segment (rad)
-  SegmentValues lrf;          // LRF reading per segment (0 when nothing in range or inactive)
-  SegmentValues adf;          // horizontal tree's value per segment (used by the vertical tree)
+  double time = 0.0;         // value of the time terminal (rad; see worker's TerminalUnits)
+  SegmentValues segment_id;  // value of segment_ID per segment (rad)
+  SegmentValues lrf;         // LRF reading per segment (0 when nothing in range or inactive)
+  SegmentValues adf;         // horizontal tree's value per segment (used by the vertical tree)
 };
 
 // A tree compiled to a flat postfix program, evaluated with a value stack; built once per trial.

@@ -11,7 +11,8 @@ namespace {
 TEST(Random, SameCoordinatesGiveTheSameStream) {
   Rng a = derive_rng(42, 1, 3, 7, StreamPurpose::Variation);
   Rng b = derive_rng(42, 1, 3, 7, StreamPurpose::Variation);
-  for (int i = 0; i < 100; ++i) EXPECT_EQ(a(), b());
+  for (int i = 0; i < 100; ++i)
+    EXPECT_EQ(a(), b());
 }
 
 TEST(Random, EveryCoordinateChangesTheStream) {
@@ -38,8 +39,10 @@ TEST(Random, KnownValueKeepsStreamsStableAcrossBuilds) {
 TEST(Random, UniformIndexCoversItsRangeAndOnlyIt) {
   Rng r(1);
   std::vector<int> counts(7, 0);
-  for (int i = 0; i < 70000; ++i) ++counts[uniform_index(r, 7)];
-  for (int c : counts) EXPECT_NEAR(c, 10000, 500);
+  for (int i = 0; i < 70000; ++i)
+    ++counts[uniform_index(r, 7)];
+  for (int c : counts)
+    EXPECT_NEAR(c, 10000, 500);
 }
 
 TEST(Random, Uniform01IsInTheHalfOpenUnitInterval) {

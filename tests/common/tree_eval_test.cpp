@@ -20,11 +20,16 @@ TerminalInputs inputs(double time) {
 
 TEST(TreeEval, EvaluatesEveryFunctionPerSegment) {
   // mul(const 0.45, sin(add(segment_id, time)))
-  const Tree t{{{Symbol::Mul}, {Symbol::Constant, 0.45}, {Symbol::Sin}, {Symbol::Add},
-                {Symbol::SegmentId}, {Symbol::Time}}};
+  const Tree t{{{Symbol::Mul},
+                {Symbol::Constant, 0.45},
+                {Symbol::Sin},
+                {Symbol::Add},
+                {Symbol::SegmentId},
+                {Symbol::Time}}};
   const auto in = inputs(2.0);
   const SegmentValues v = evaluate(t, in);
-  for (int i = 0; i < kSegmentCount; ++i) EXPECT_DOUBLE_EQ(v[i], 0.45 * std::sin(0.55 * i + 2.0));
+  for (int i = 0; i < kSegmentCount; ++i)
+    EXPECT_DOUBLE_EQ(v[i], 0.45 * std::sin(0.55 * i + 2.0));
 }
 
 TEST(TreeEval, OperandOrderOfNonCommutativeFunctions) {
@@ -39,8 +44,8 @@ TEST(TreeEval, OperandOrderOfNonCommutativeFunctions) {
 
 TEST(TreeEval, ProtectedDivisionGivesOneForZeroDivisor) {
   // div(cos(time), segment_id): segment 0 has segment_id 0.
-  const SegmentValues v =
-      evaluate(Tree{{{Symbol::Div}, {Symbol::Cos}, {Symbol::Time}, {Symbol::SegmentId}}}, inputs(0.0));
+  const SegmentValues v = evaluate(
+      Tree{{{Symbol::Div}, {Symbol::Cos}, {Symbol::Time}, {Symbol::SegmentId}}}, inputs(0.0));
   EXPECT_EQ(v[0], 1.0);
   EXPECT_DOUBLE_EQ(v[1], 1.0 / 0.55);
 }

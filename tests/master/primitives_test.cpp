@@ -54,7 +54,8 @@ TEST(Primitives, ViolationNamesTheProblem) {
   EXPECT_THAT(violation(g, Sensing::Off, limits), HasSubstr("<lrf> terminal is not allowed"));
   Genome h = g;
   h.horizontal.nodes[1].symbol = Symbol::Adf;
-  EXPECT_THAT(violation(h, Sensing::On, limits), HasSubstr("<adf> is allowed only in the vertical tree"));
+  EXPECT_THAT(violation(h, Sensing::On, limits),
+              HasSubstr("<adf> is allowed only in the vertical tree"));
   EXPECT_THAT(violation(g, Sensing::On, TreeLimits{.max_depth = 1, .max_size = 10}),
               HasSubstr("2 levels deep, more than the limit of 1"));
   EXPECT_THAT(violation(g, Sensing::On, TreeLimits{.max_depth = 5, .max_size = 2}),
