@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 
@@ -23,6 +24,7 @@ struct ReportArgs {
   int robustness = 5;
   std::uint64_t report_seed = 1;
   bool no_figure6 = false;
+  report::Figure6Map figure6_map = report::Figure6Map::Evolution;
 };
 
 }  // namespace
@@ -51,6 +53,12 @@ void add_report_command(CLI::App& app, CommandRun& run) {
                   "Seed of the unseen maps and trial seeds (robustness, Figure 6)")
       ->capture_default_str();
   cmd->add_flag("--no-figure6", args->no_figure6, "Do not simulate the trajectories of Figure 6");
+  const std::map<std::string, report::Figure6Map> maps{{"evolution", report::Figure6Map::Evolution},
+                                                       {"unseen", report::Figure6Map::Unseen}};
+  cmd->add_option("--figure6-map", args->figure6_map,
+                  "Figure 6 on the run's own map, as evolved (evolution), or on unseen map 0")
+      ->transform(CLI::CheckedTransformer(maps, CLI::ignore_case))
+      ->default_str("evolution");
   cmd->callback([&run, args] {
     run = [args] {
       report::ReportOptions options;
@@ -67,6 +75,7 @@ void add_report_command(CLI::App& app, CommandRun& run) {
       sim.robustness_trials = args->robustness;
       sim.report_seed = args->report_seed;
       sim.figure6 = !args->no_figure6;
+      sim.figure6_map = args->figure6_map;
       sim.success_threshold = args->threshold;
       std::filesystem::create_directories(out);
       const report::ReportExtras extras =

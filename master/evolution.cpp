@@ -32,8 +32,8 @@ std::vector<std::uint64_t> trial_seeds(const RunConfig& config, std::uint32_t st
                                        Terrain terrain) {
   std::vector<std::uint64_t> seeds;
   for (int k = 0; k < config.trials; ++k)
-    seeds.push_back(derive_seed(config.seed, stage, static_cast<std::uint32_t>(terrain),
-                                static_cast<std::uint64_t>(k), StreamPurpose::TrialSeeds));
+    seeds.push_back(
+        evolution_trial_seed(config.seed, stage, terrain, static_cast<std::uint64_t>(k)));
   return seeds;
 }
 

@@ -600,17 +600,17 @@ ReportResult write_report(const Experiment& ex, const fs::path& out_dir,
   md += "## Figure 6: trajectory of a best-of-run bot\n\n";
   if (extras.figure6.empty()) {
     md +=
-        "Not in this report (`snakebot report --figure6`, or no finished run with a readable "
+        "Not in this report (`--no-figure6` was given, or no finished run has a readable "
         "best.xml).\n\n";
   } else {
-    md +=
-        "The best finished run of each approach, re-run on unseen map 0 of the robustness maps "
-        "(rough corridor), seen from above: centre of mass (thick) and central segment (thin) "
-        "over the walls, the two groups of tall boxes and the small boxes. Data: "
-        "`fig6_<approach>.dat` (time, centre of mass x y, segment 7 x y; metres), "
-        "`fig6_<approach>_map.dat`.\n\n";
+    md += extras.figure6_note +
+          " Seen from above: centre of mass (thick) and central segment (thin) over the walls, "
+          "the two groups of tall boxes and the small boxes. Data: `fig6_<approach>.dat` (time, "
+          "centre of mass x y, segment 7 x y; metres), `fig6_<approach>_map.dat`.\n\n";
   }
-  for (const FigureResult& f : extras.figure6) {
+  for (const Figure6Panel& p : extras.figure6) {
+    const FigureResult& f = p.figure;
+    md += p.caption + "\n\n";
     if (f.rendered)
       md += "![" + f.png.stem().string() + "](" + f.png.filename().string() + ")\n\n";
     else

@@ -63,6 +63,12 @@ FigureResult write_figure5(const Experiment& ex, const std::filesystem::path& ou
                            Rendering rendering);
 
 // What the simulation-backed parts add to a report (filled by the caller that can simulate).
+// One approach's Figure 6: the plot and a line saying what it shows (run, map, fitness).
+struct Figure6Panel {
+  FigureResult figure;
+  std::string caption;
+};
+
 struct ReportExtras {
   // The best genomes of finished runs (read from their best.xml), for the Eq. 1 check.
   std::vector<BestOfRun> best_genomes;
@@ -71,7 +77,8 @@ struct ReportExtras {
   std::vector<BestOfRun> robustness_genomes;             // the genomes re-evaluated ...
   std::vector<std::vector<double>> robustness_fitness;   // ... and their fitness per unseen trial
   std::vector<std::string> simulation_problems;          // best.xml or config.toml not usable
-  std::vector<FigureResult> figure6;                     // one per approach shown
+  std::vector<Figure6Panel> figure6;                     // one per approach shown
+  std::string figure6_note;                              // which map and trial they show
 };
 
 struct ReportResult {

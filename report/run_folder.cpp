@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <sstream>
+#include <type_traits>
 
 #include "common/config_reader.hpp"
 #include "common/errors.hpp"
+#include "common/parse_number.hpp"
 #include "common/text_file.hpp"
 
 namespace snakebot::report {
@@ -141,15 +143,19 @@ class JsonCursor {
   std::size_t pos_ = 0;
 };
 
-double to_number(const std::map<std::string, std::string>& m, const std::string& key,
-                 const std::string& source) {
+// The value of `key` as a T: integers are read as integers (a 64-bit seed does not survive a
+// double).
+template <class T>
+T to_number(const std::map<std::string, std::string>& m, const std::string& key,
+            const std::string& source) {
   const auto it = m.find(key);
   if (it == m.end()) throw InputError(source + ": key \"" + key + "\" is missing");
-  double v = 0.0;
-  const auto [p, ec] = std::from_chars(it->second.data(), it->second.data() + it->second.size(), v);
-  if (ec != std::errc() || p != it->second.data() + it->second.size())
-    throw InputError(source + ": key \"" + key + "\" must be a number, not \"" + it->second + "\"");
-  return v;
+  const std::optional<T> v = parse_number<T>(it->second);
+  if (!v)
+    throw InputError(source + ": key \"" + key + "\" must be " +
+                     (std::is_integral_v<T> ? "an integer" : "a number") + " in range, not \"" +
+                     it->second + "\"");
+  return *v;
 }
 
 std::optional<int> find_population(const toml::table& table) {
@@ -228,15 +234,13 @@ RunSummary parse_summary(const std::string& text, const std::string& source) {
                      ": key \"status\" must be running, stopped, finished or failed, not \"" +
                      status->second + "\"");
   if (const auto a = m.find("approach"); a != m.end()) s.approach = a->second;
-  s.best_fitness = to_number(m, "best_fitness", source);
-  if (m.count("seed")) s.seed = static_cast<long long>(to_number(m, "seed", source));
-  if (m.count("stage")) s.stage = static_cast<int>(to_number(m, "stage", source));
-  if (m.count("generation")) s.generation = static_cast<int>(to_number(m, "generation", source));
-  if (m.count("evaluations"))
-    s.evaluations = static_cast<long long>(to_number(m, "evaluations", source));
-  if (m.count("simulations"))
-    s.simulations = static_cast<long long>(to_number(m, "simulations", source));
-  if (m.count("wall_seconds")) s.wall_seconds = to_number(m, "wall_seconds", source);
+  s.best_fitness = to_number<double>(m, "best_fitness", source);
+  if (m.count("seed")) s.seed = to_number<std::uint64_t>(m, "seed", source);
+  if (m.count("stage")) s.stage = to_number<int>(m, "stage", source);
+  if (m.count("generation")) s.generation = to_number<int>(m, "generation", source);
+  if (m.count("evaluations")) s.evaluations = to_number<long long>(m, "evaluations", source);
+  if (m.count("simulations")) s.simulations = to_number<long long>(m, "simulations", source);
+  if (m.count("wall_seconds")) s.wall_seconds = to_number<double>(m, "wall_seconds", source);
   if (const auto r = m.find("reached_target"); r != m.end()) s.reached_target = r->second == "true";
   return s;
 }

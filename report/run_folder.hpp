@@ -2,6 +2,7 @@
 // summary.json, stats.csv and config.toml of every DIR/<approach>/run-NN/.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <optional>
@@ -34,7 +35,7 @@ struct StatsRow {
 struct RunSummary {
   RunStatus status = RunStatus::NoSummary;
   std::string approach;
-  long long seed = 0;
+  std::uint64_t seed = 0;
   double best_fitness = 0.0;
   int stage = 0;
   int generation = 0;

@@ -1,6 +1,7 @@
 #include "report/simulation.hpp"
 
 #include <cinttypes>
+#include <climits>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -70,7 +71,32 @@ TrialSpec unseen_corridor_trial(const UnseenTrial& t) {
   return TrialSpec{SceneSpec{SceneKind::Corridor, Terrain::Rough, t.map_seed}, t.trial_seed};
 }
 
-FigureResult write_figure6(const fs::path& out_dir, const std::string& name,
+std::optional<EvolutionTrial> evolution_trial(const RunRecord& run) {
+  const fs::path config = run.dir / "config.toml";
+  std::uint64_t map_seed = 1;
+  int trials = 1;
+  if (fs::exists(config)) {
+    const toml::table table = parse_toml_file(config.string());
+    TableReader root(table, config.string());
+    TableReader fitness = root.sub("fitness");
+    map_seed = static_cast<std::uint64_t>(fitness.integer("map_seed", 1, 0, INT64_MAX));
+    trials = static_cast<int>(fitness.integer("trials", 1, 1, 1000));
+  }
+  // The best genome was first found in the first stage-2 row whose best is the run's best.
+  for (const StatsRow& row : run.rows) {
+    if (row.stage != 2 || row.best != run.summary.best_fitness) continue;
+    const Terrain terrain = row.rough != 0 ? Terrain::Rough : Terrain::Smooth;
+    EvolutionTrial t;
+    t.trial = TrialSpec{SceneSpec{SceneKind::Corridor, terrain, map_seed},
+                        evolution_trial_seed(run.summary.seed, 2, terrain, 0)};
+    t.generation = row.generation;
+    t.trials_per_genome = trials;
+    return t;
+  }
+  return std::nullopt;
+}
+
+Figure6Panel write_figure6(const fs::path& out_dir, const std::string& name,
                            const std::string& title, const Genome& genome, const SimDef& def,
                            const TrialSpec& trial, Rendering rendering) {
   TrialRunner runner(def);
@@ -102,7 +128,7 @@ FigureResult write_figure6(const fs::path& out_dir, const std::string& name,
     map.x_max = std::max({map.x_max, s.com_x + 0.05, s.central_x + 0.05});
     map.x_min = std::min({map.x_min, s.com_x - 0.05, s.central_x - 0.05});
   }
-  return write_trajectory_figure(out_dir, name, samples, map, rendering);
+  return Figure6Panel{write_trajectory_figure(out_dir, name, samples, map, rendering), map.title};
 }
 
 ReportExtras simulate_report_extras(const Experiment& ex, const fs::path& out_dir,
@@ -128,7 +154,13 @@ ReportExtras simulate_report_extras(const Experiment& ex, const fs::path& out_di
       unseen_trials(options.report_seed, std::max(1, options.robustness_trials));
 
   if (options.figure6) {
-    // The best finished run of each approach, on the first unseen map.
+    extras.figure6_note =
+        options.figure6_map == Figure6Map::Evolution
+            ? "The best finished run of each approach, re-run exactly as the evolution evaluated "
+              "its best genome: its corridor map, the terrain of the generation that found it, "
+              "its first trial seed (with one trial per genome the fitness is the run's best)."
+            : "The best finished run of each approach, re-run on unseen map 0 of the robustness "
+              "maps (rough corridor).";
     for (const ApproachRuns& a : ex.approaches) {
       const BestOfRun* pick = nullptr;
       double best_fitness = -1.0;
@@ -141,12 +173,36 @@ ReportExtras simulate_report_extras(const Experiment& ex, const fs::path& out_di
         }
       }
       if (!pick) continue;
+      const RunRecord& run = *find_run(ex, pick->approach, pick->run);
       char title[64];
       std::snprintf(title, sizeof title, "%s run-%02d", a.name.c_str(), pick->run);
       std::fprintf(stderr, "report: figure 6 for %s\n", title);
-      extras.figure6.push_back(write_figure6(out_dir, "fig6_" + a.name, title, pick->genome,
-                                             defs.at({pick->approach, pick->run}),
-                                             unseen_corridor_trial(trials[0]), rendering));
+      TrialSpec trial = unseen_corridor_trial(trials[0]);
+      std::string where = "unseen map 0";
+      if (options.figure6_map == Figure6Map::Evolution) {
+        std::optional<EvolutionTrial> evolved;
+        try {
+          evolved = evolution_trial(run);
+        } catch (const InputError& e) {
+          extras.simulation_problems.push_back(e.what());
+        }
+        if (evolved) {
+          trial = evolved->trial;
+          char buf[160];
+          std::snprintf(buf, sizeof buf,
+                        "its evolution map, %s terrain as at stage-2 generation %d; in evolution "
+                        "%.1f over %d trial(s)",
+                        std::string(snakebot::name(trial.scene.terrain)).c_str(),
+                        evolved->generation, run.summary.best_fitness, evolved->trials_per_genome);
+          where = buf;
+        } else {
+          where = "unseen map 0: stats.csv has no stage-2 row with the run's best fitness";
+        }
+      }
+      Figure6Panel panel = write_figure6(out_dir, "fig6_" + a.name, title, pick->genome,
+                                         defs.at({pick->approach, pick->run}), trial, rendering);
+      panel.caption = "**" + a.name + "**: " + panel.caption + " (" + where + ").";
+      extras.figure6.push_back(std::move(panel));
     }
   }
 

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,12 +17,30 @@
 
 namespace snakebot::report {
 
+// Where Figure 6 re-runs a best genome: on its run's own corridor map, exactly as the evolution
+// evaluated it (the paper's figure), or on unseen robustness map 0.
+enum class Figure6Map : std::uint8_t { Evolution, Unseen };
+
 struct SimulationOptions {
   int robustness_trials = 10;     // N unseen maps (one trial each) per genome; 0 skips robustness
   std::uint64_t report_seed = 1;  // the unseen maps and trial seeds derive from it
   bool figure6 = true;            // draw the best run of each approach
+  Figure6Map figure6_map = Figure6Map::Evolution;
   double success_threshold = 100.0;  // "still above" in the robustness table
 };
+
+// The trial in which the evolution evaluated a run's best genome: the corridor with its map seed
+// ([fitness] map_seed of config.toml), the terrain of the first stats.csv row reaching the best
+// fitness, and the run's first trial seed for that stage and terrain.
+struct EvolutionTrial {
+  TrialSpec trial;
+  int generation = 0;         // stage-2 generation whose best it was
+  int trials_per_genome = 1;  // [fitness] trials: with more, fitness aggregated several trials
+};
+
+// Empty when the run folder cannot tell (no stats.csv row with the best fitness). InputError
+// naming file, line and key for a bad config.toml.
+std::optional<EvolutionTrial> evolution_trial(const RunRecord& run);
 
 struct BestGenomes {
   std::vector<BestOfRun> genomes;     // of finished runs, in experiment order
@@ -39,13 +58,15 @@ SimDef run_sim_def(const RunRecord& run);
 TrialSpec unseen_corridor_trial(const UnseenTrial& t);
 
 // Figure 6: the trajectory (centre of mass, segment 7) of `genome` in `trial` over that trial's
-// corridor map, written as fig6_<name>.{dat,gp,png} into `out_dir`.
-FigureResult write_figure6(const std::filesystem::path& out_dir, const std::string& name,
+// corridor map, written as fig6_<name>.{dat,gp,png} into `out_dir`. The caption is the plot's
+// title: `title`, the trial's fitness and status, its map and trial seeds.
+Figure6Panel write_figure6(const std::filesystem::path& out_dir, const std::string& name,
                            const std::string& title, const Genome& genome, const SimDef& def,
                            const TrialSpec& trial, Rendering rendering);
 
 // Everything the simulation adds to a report: best genomes (for the Eq. 1 check), Figure 6 for
-// the best finished run of each approach on unseen map 0, and the robustness table. Progress goes
+// the best finished run of each approach (on the map `options.figure6_map` says), and the
+// robustness table. Progress goes
 // to stderr (a robustness pass is N trials per finished run).
 ReportExtras simulate_report_extras(const Experiment& ex, const std::filesystem::path& out_dir,
                                     const SimulationOptions& options, Rendering rendering);

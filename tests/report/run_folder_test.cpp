@@ -37,7 +37,7 @@ TEST(Summary, ReadsTheFieldsAndChecksStatusAndNumbers) {
       "summary.json");
   EXPECT_EQ(s.status, RunStatus::Finished);
   EXPECT_EQ(s.approach, "gt");
-  EXPECT_EQ(s.seed, 7);
+  EXPECT_EQ(s.seed, 7u);
   EXPECT_DOUBLE_EQ(s.best_fitness, 101.25);
   EXPECT_EQ(s.generation, 39);
   EXPECT_EQ(s.evaluations, 8000);
@@ -45,6 +45,16 @@ TEST(Summary, ReadsTheFieldsAndChecksStatusAndNumbers) {
   EXPECT_THROW(parse_summary(R"({"status": "done", "best_fitness": 1})", "s"), InputError);
   EXPECT_THROW(parse_summary(R"({"status": "running"})", "s"), InputError);
   EXPECT_THROW(parse_summary(R"({"status": "running", "best_fitness": "x"})", "s"), InputError);
+  // Seeds are 64-bit integers: read exactly (not through a double), and only integers.
+  EXPECT_EQ(parse_summary(
+                R"({"status": "finished", "best_fitness": 1, "seed": 9168111638578473386})", "s")
+                .seed,
+            9168111638578473386ull);
+  EXPECT_THROW(parse_summary(R"({"status": "finished", "best_fitness": 1, "seed": 1.5})", "s"),
+               InputError);
+  EXPECT_THROW(
+      parse_summary(R"({"status": "finished", "best_fitness": 1, "generation": 3e9})", "s"),
+      InputError);
 }
 
 TEST(StatsCsv, ColumnsByNameAndErrorsByLine) {

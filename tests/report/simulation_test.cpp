@@ -24,7 +24,7 @@ using testing::spit;
 void write_run(const fs::path& dir, double best, const std::string& genome_file) {
   spit(dir / "summary.json",
        "{\"status\": \"finished\", \"best_fitness\": " + std::to_string(best) + "}");
-  spit(dir / "stats.csv", "stage,generation,best\n2,0," + std::to_string(best) + "\n");
+  spit(dir / "stats.csv", "stage,generation,best,rough\n2,0," + std::to_string(best) + ",1\n");
   spit(dir / "config.toml", "population_size = 10\n");
   if (!genome_file.empty())
     fs::copy_file(std::string(SNAKEBOT_SOURCE_DIR) + "/configs/genomes/" + genome_file,
@@ -86,8 +86,21 @@ TEST_F(SimulationReportTest, RobustnessFigure6AndEq1InTheReport) {
       runner.run(extras.robustness_genomes[1].genome, unseen_corridor_trial(trials[1])).fitness,
       extras.robustness_fitness[1][1]);
 
-  // Figure 6: one per approach, the best finished run's genome on unseen map 0.
+  // Figure 6: one per approach, the best finished run's genome on its evolution map (the
+  // fixture's stats.csv: stage 2, generation 0, rough).
   ASSERT_EQ(extras.figure6.size(), 2u);
+  EXPECT_NE(extras.figure6[1].caption.find("**gt**: gt run-00: fitness "), std::string::npos)
+      << extras.figure6[1].caption;
+  EXPECT_NE(extras.figure6[1].caption.find(
+                "map seed 1, trial seed " +
+                std::to_string(evolution_trial_seed(0, 2, Terrain::Rough, 0))),
+            std::string::npos)
+      << extras.figure6[1].caption;
+  EXPECT_NE(extras.figure6[1].caption.find(
+                "(its evolution map, rough terrain as at stage-2 generation 0; in evolution "
+                "110.0 over 1 trial(s))."),
+            std::string::npos)
+      << extras.figure6[1].caption;
   const std::string data = slurp(out / "fig6_gt.dat");
   EXPECT_NE(data.find("\n0.0000 "), std::string::npos);
   EXPECT_NE(data.find("\n16.0000 "), std::string::npos) << "a full 16 s trial";
@@ -96,7 +109,7 @@ TEST_F(SimulationReportTest, RobustnessFigure6AndEq1InTheReport) {
       << "walls, tall boxes and 90 small boxes";
   EXPECT_NE(slurp(out / "fig6_gt.gp").find("gt run-00: fitness "), std::string::npos);
   if (rendering == Rendering::Render) {
-    ASSERT_TRUE(extras.figure6[1].rendered) << extras.figure6[1].message;
+    ASSERT_TRUE(extras.figure6[1].figure.rendered) << extras.figure6[1].figure.message;
     EXPECT_EQ(slurp(out / "fig6_gt.png").substr(1, 3), "PNG");
   }
 
@@ -117,6 +130,41 @@ TEST_F(SimulationReportTest, RobustnessFigure6AndEq1InTheReport) {
   if (rendering == Rendering::Render) {
     EXPECT_NE(md.find("![fig6_gt](fig6_gt.png)"), std::string::npos);
   }
+}
+
+TEST_F(SimulationReportTest, Figure6CanUseUnseenMapZero) {
+  const Experiment ex = read_experiment(dir_);
+  SimulationOptions sim;
+  sim.robustness_trials = 0;
+  sim.figure6_map = Figure6Map::Unseen;
+  const ReportExtras extras =
+      simulate_report_extras(ex, dir_ / "report", sim, Rendering::ScriptsOnly);
+  ASSERT_EQ(extras.figure6.size(), 2u);
+  const UnseenTrial map0 = unseen_trials(1, 1)[0];
+  EXPECT_NE(
+      extras.figure6[0].caption.find("map seed " + std::to_string(map0.map_seed) + ", trial seed " +
+                                     std::to_string(map0.trial_seed) + " (unseen map 0)."),
+      std::string::npos)
+      << extras.figure6[0].caption;
+}
+
+TEST(EvolutionTrial, IsTheTrialThatFoundTheBest) {
+  RunRecord run;
+  run.dir = fs::temp_directory_path() / "snakebot-no-such-run";
+  run.summary.seed = 77;
+  run.summary.best_fitness = 50;
+  StatsRow a, b, c;
+  a.stage = 1, a.best = 50;  // stage 1 does not count
+  b.stage = 2, b.generation = 3, b.best = 40;
+  c.stage = 2, c.generation = 4, c.best = 50, c.rough = 1;
+  run.rows = {a, b, c, c};
+  const std::optional<EvolutionTrial> t = evolution_trial(run);
+  ASSERT_TRUE(t.has_value());
+  EXPECT_EQ(t->generation, 4);
+  EXPECT_EQ(t->trial.scene, (SceneSpec{SceneKind::Corridor, Terrain::Rough, 1}));
+  EXPECT_EQ(t->trial.trial_seed, evolution_trial_seed(77, 2, Terrain::Rough, 0));
+  run.summary.best_fitness = 51;
+  EXPECT_FALSE(evolution_trial(run).has_value());
 }
 
 }  // namespace
