@@ -1,9 +1,9 @@
 set terminal pngcairo enhanced font 'Sans,10' size 1400,500
 set output 'fig6_canonical.png'
-set title "canonical run-04: fitness 198.1 (ok), map seed 11407082022180006836, trial seed 16394764937541438510" noenhanced
+set title "canonical run-04: fitness 125.0 (ok), map seed 1, trial seed 14257439550290258199" noenhanced
 set xlabel 'x along the corridor (m)'
 set ylabel 'y across (m)'
-set xrange [-0.100000:12.122065]
+set xrange [-0.100000:7.632518]
 set yrange [-0.620000:0.620000]
 set size ratio -1
 set key outside right top

@@ -1,9 +1,9 @@
 set terminal pngcairo enhanced font 'Sans,10' size 1400,500
 set output 'fig6_canonical.png'
-set title "canonical run-00: fitness 118.5 (ok), map seed 11407082022180006836, trial seed 16394764937541438510" noenhanced
+set title "canonical run-00: fitness 167.6 (ok), map seed 1, trial seed 5018416584429628391" noenhanced
 set xlabel 'x along the corridor (m)'
 set ylabel 'y across (m)'
-set xrange [-0.100000:7.280000]
+set xrange [-0.100000:10.325666]
 set yrange [-0.620000:0.620000]
 set size ratio -1
 set key outside right top

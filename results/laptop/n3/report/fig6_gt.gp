@@ -1,9 +1,9 @@
 set terminal pngcairo enhanced font 'Sans,10' size 1400,500
 set output 'fig6_gt.png'
-set title "gt run-02: fitness 145.4 (ok), map seed 11407082022180006836, trial seed 16394764937541438510" noenhanced
+set title "gt run-02: fitness 131.8 (ok), map seed 1, trial seed 9537468511560098831" noenhanced
 set xlabel 'x along the corridor (m)'
 set ylabel 'y across (m)'
-set xrange [-0.100000:10.839829]
+set xrange [-0.100000:8.084830]
 set yrange [-0.620000:0.620000]
 set size ratio -1
 set key outside right top

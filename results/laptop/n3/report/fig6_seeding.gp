@@ -1,6 +1,6 @@
 set terminal pngcairo enhanced font 'Sans,10' size 1400,500
 set output 'fig6_seeding.png'
-set title "seeding run-01: fitness 5.1 (ok), map seed 11407082022180006836, trial seed 16394764937541438510" noenhanced
+set title "seeding run-01: fitness 86.9 (ok), map seed 1, trial seed 14400201738823121333" noenhanced
 set xlabel 'x along the corridor (m)'
 set ylabel 'y across (m)'
 set xrange [-0.100000:7.280000]
