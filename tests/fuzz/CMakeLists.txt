@@ -14,6 +14,7 @@ add_executable(genome_reader_fuzz genome_reader_fuzz.cpp
   ${PROJECT_SOURCE_DIR}/common/genome.cpp
   ${PROJECT_SOURCE_DIR}/common/errors.cpp
   ${PROJECT_SOURCE_DIR}/common/infix.cpp
+  ${PROJECT_SOURCE_DIR}/common/text_file.cpp
   ${PROJECT_SOURCE_DIR}/common/tree_eval.cpp)
 target_include_directories(genome_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(genome_reader_fuzz PRIVATE pugixml::pugixml Eigen3::Eigen)
