@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace snakebot::report {
 
@@ -16,11 +17,13 @@ std::pair<std::size_t, std::size_t> children(const Tree& t, std::size_t i) {
 struct SumTerms {
   int segment_ids = 0;
   int times = 0;
+  double id_sign = 1.0;    // sign of the segment_id term
+  double time_sign = 1.0;  // sign of the time term
   double constant = 0.0;
   bool ok = true;
 };
 
-// Adds the subtree at `i` to the sum with sign `sign`; anything but +ID, +time and constants
+// Adds the subtree at `i` to the sum with sign `sign`; anything but ±ID, ±time and constants
 // spoils it.
 void collect_sum(const Tree& t, std::size_t i, double sign, SumTerms& terms) {
   if (!terms.ok) return;
@@ -29,9 +32,14 @@ void collect_sum(const Tree& t, std::size_t i, double sign, SumTerms& terms) {
     return;
   }
   const Symbol s = t.nodes[i].symbol;
-  if (s == Symbol::SegmentId || s == Symbol::Time) {
-    if (sign < 0) terms.ok = false;
-    (s == Symbol::SegmentId ? terms.segment_ids : terms.times)++;
+  if (s == Symbol::SegmentId) {
+    ++terms.segment_ids;
+    terms.id_sign = sign;
+    return;
+  }
+  if (s == Symbol::Time) {
+    ++terms.times;
+    terms.time_sign = sign;
     return;
   }
   if (s == Symbol::Add || s == Symbol::Sub) {
@@ -43,24 +51,33 @@ void collect_sum(const Tree& t, std::size_t i, double sign, SumTerms& terms) {
   terms.ok = false;
 }
 
-std::optional<Eq1Match> match_at(const Tree& t, std::size_t i) {
-  // A bare sine is the form with C1 = 1.
-  if (t.nodes[i].symbol == Symbol::Sin) {
-    SumTerms terms;
-    collect_sum(t, i + 1, 1.0, terms);
-    if (terms.ok && terms.segment_ids == 1 && terms.times == 1)
-      return Eq1Match{i, 1.0, terms.constant};
+// The wave at `i` — sin or cos of ±(ID + time) + C — as amplitude and phase of
+// sin(ID + time + phase): cos(u) = sin(u + π/2), sin(−u) = sin(u + π), cos(−u) = cos(u).
+// ID − time (the wave running the other way) is not the form.
+std::optional<std::pair<double, double>> wave(const Tree& t, std::size_t i) {
+  const Symbol s = t.nodes[i].symbol;
+  if (s != Symbol::Sin && s != Symbol::Cos) return std::nullopt;
+  SumTerms terms;
+  collect_sum(t, i + 1, 1.0, terms);
+  if (!terms.ok || terms.segment_ids != 1 || terms.times != 1 || terms.id_sign != terms.time_sign)
     return std::nullopt;
-  }
+  // The argument is sign · (ID + time) + constant.
+  const bool negated = terms.id_sign < 0;
+  double phase = negated ? -terms.constant : terms.constant;
+  if (s == Symbol::Cos) phase += 0.5 * std::numbers::pi;
+  if (s == Symbol::Sin && negated) phase += std::numbers::pi;
+  return std::pair(1.0, phase);
+}
+
+std::optional<Eq1Match> match_at(const Tree& t, std::size_t i) {
+  // A bare wave is the form with C1 = 1.
+  if (const auto w = wave(t, i)) return Eq1Match{i, w->first, w->second};
   if (t.nodes[i].symbol != Symbol::Mul) return std::nullopt;
   const auto [l, r] = children(t, i);
   for (const auto& [factor, sine] : {std::pair(l, r), std::pair(r, l)}) {
     const auto c1 = constant_value(t, factor);
-    if (!c1 || t.nodes[sine].symbol != Symbol::Sin) continue;
-    SumTerms terms;
-    collect_sum(t, sine + 1, 1.0, terms);
-    if (terms.ok && terms.segment_ids == 1 && terms.times == 1)
-      return Eq1Match{i, *c1, terms.constant};
+    if (!c1) continue;
+    if (const auto w = wave(t, sine)) return Eq1Match{i, *c1 * w->first, w->second};
   }
   return std::nullopt;
 }
@@ -100,10 +117,26 @@ std::optional<double> constant_value(const Tree& t, std::size_t i) {
 }
 
 std::optional<Eq1Match> find_eq1(const Tree& tree) {
-  if (!tree.well_formed()) return std::nullopt;
-  for (std::size_t i = 0; i < tree.size(); ++i)
-    if (const auto m = match_at(tree, i)) return m;
-  return std::nullopt;
+  if (!tree.well_formed() || tree.size() == 0) return std::nullopt;
+  // In prefix order a parent comes before its children: mark the terms of the output as we go.
+  std::vector<char> term(tree.size(), 0);
+  term[0] = 1;
+  std::optional<Eq1Match> nested;
+  for (std::size_t i = 0; i < tree.size(); ++i) {
+    const Symbol s = tree.nodes[i].symbol;
+    if (term[i] && (s == Symbol::Add || s == Symbol::Sub)) {
+      const auto [l, r] = children(tree, i);
+      term[l] = term[r] = 1;
+    }
+    std::optional<Eq1Match> m = match_at(tree, i);
+    if (!m) continue;
+    if (term[i]) return m;
+    if (!nested) {
+      m->placement = Eq1Placement::Nested;
+      nested = m;
+    }
+  }
+  return nested;
 }
 
 }  // namespace snakebot::report

@@ -420,17 +420,29 @@ std::string read_file_or(const fs::path& p, const std::string& fallback) {
   return s.str();
 }
 
-// "horizontal: 0.45 · sin(ID + time + 1.5)" for each tree with an Eq. 1 part.
-std::string eq1_text(const Genome& g) {
-  std::string out;
+// The Eq. 1 parts of a genome's trees, e.g. "horizontal: 0.45 · sin(ID + time + 1.5), a term of
+// the output", and whether any of them is such a term.
+struct Eq1Parts {
+  std::string text;  // "" if no tree has one
+  bool as_term = false;
+};
+
+Eq1Parts eq1_parts(const Genome& g) {
+  Eq1Parts out;
   for (const auto& [name, tree] :
        {std::pair("horizontal", &g.horizontal), std::pair("vertical", &g.vertical)}) {
     // The raw tree, or else its simplified form (constants folded, identities removed).
     auto m = find_eq1(*tree);
-    if (!m) m = find_eq1(simplify(*tree));
+    if (!m || m->placement == Eq1Placement::Nested)
+      if (auto simplified = find_eq1(simplify(*tree));
+          simplified && (!m || simplified->placement == Eq1Placement::Term))
+        m = simplified;
     if (!m) continue;
-    out += (out.empty() ? "" : "; ") + std::string(name) + ": " + fmt("%.4g", m->c1) +
-           " · sin(ID + time + " + fmt("%.4g", m->c2) + ")";
+    const bool term = m->placement == Eq1Placement::Term;
+    out.as_term = out.as_term || term;
+    out.text += (out.text.empty() ? "" : "; ") + std::string(name) + ": " + fmt("%.4g", m->c1) +
+                " · sin(ID + time + " + fmt("%.4g", m->c2) + ")" +
+                (term ? ", a term of the output" : ", nested in another function");
   }
   return out;
 }
@@ -466,8 +478,8 @@ std::string best_genomes_markdown(const Experiment& ex, const std::vector<BestOf
     if (!infix.empty() && infix.back() != '\n') infix += '\n';
     md += "```\n" + infix + "```\n\n";
     // The Eq. 1 check needs the genomes themselves.
-    int checked = 0, with_eq1 = 0, successful = 0, successful_with_eq1 = 0;
-    std::string best_eq1;
+    int checked = 0, with_eq1 = 0, as_term = 0, successful = 0, successful_with_eq1 = 0;
+    Eq1Parts best_eq1;
     bool best_checked = false;
     for (const BestOfRun& g : genomes) {
       if (g.approach != a.name) continue;
@@ -475,12 +487,13 @@ std::string best_genomes_markdown(const Experiment& ex, const std::vector<BestOf
       for (const RunRecord& r : a.runs)
         if (r.index == g.run && r.finished()) run = &r;
       if (!run) continue;
-      const std::string eq1 = eq1_text(g.genome);
+      const Eq1Parts eq1 = eq1_parts(g.genome);
       ++checked;
-      with_eq1 += eq1.empty() ? 0 : 1;
+      with_eq1 += eq1.text.empty() ? 0 : 1;
+      as_term += eq1.as_term ? 1 : 0;
       if (run->summary.best_fitness > options.success_threshold) {
         ++successful;
-        successful_with_eq1 += eq1.empty() ? 0 : 1;
+        successful_with_eq1 += eq1.text.empty() ? 0 : 1;
       }
       if (run == best) {
         best_checked = true;
@@ -491,13 +504,14 @@ std::string best_genomes_markdown(const Experiment& ex, const std::vector<BestOf
       md += "Eq. 1 form: not checked (no genome read).\n\n";
       continue;
     }
-    if (best_checked && best_eq1.empty())
+    if (best_checked && best_eq1.text.empty())
       md += "This genome has no part of the Eq. 1 form C1 · sin(ID + time + C2).\n\n";
     else if (best_checked)
-      md += "This genome has a part of the Eq. 1 form: " + best_eq1 + ".\n\n";
+      md += "This genome has a part of the Eq. 1 form: " + best_eq1.text + ".\n\n";
     md += "Genomes with an Eq. 1 part: " + std::to_string(with_eq1) + " of " +
-          std::to_string(checked) + " finished runs; " + std::to_string(successful_with_eq1) +
-          " of " + std::to_string(successful) + " successful (fitness > " +
+          std::to_string(checked) + " finished runs (" + std::to_string(as_term) +
+          " as a term of the output); " + std::to_string(successful_with_eq1) + " of " +
+          std::to_string(successful) + " successful (fitness > " +
           fmt("%g", options.success_threshold) + ") runs.\n\n";
   }
   return md;

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
+#include <vector>
+
+#include "common/infix.hpp"
+#include "common/tree_eval.hpp"
 
 namespace snakebot::report {
 namespace {
@@ -69,14 +74,73 @@ TEST(Eq1, RejectsOtherForms) {
   Tree argument{{op(Symbol::Sin), op(Symbol::Add), op(Symbol::Lrf), op(Symbol::Add),
                  op(Symbol::SegmentId), op(Symbol::Time)}};
   EXPECT_FALSE(find_eq1(argument).has_value());
-  // cos instead of sin; time subtracted.
-  Tree cosine{{op(Symbol::Mul), k(1.0), op(Symbol::Cos), op(Symbol::Add), op(Symbol::SegmentId),
-               op(Symbol::Time)}};
-  EXPECT_FALSE(find_eq1(cosine).has_value());
+  // Time subtracted: the wave runs the other way, not the form (nor under cos).
   Tree minus{{op(Symbol::Mul), k(1.0), op(Symbol::Sin), op(Symbol::Sub), op(Symbol::SegmentId),
               op(Symbol::Time)}};
   EXPECT_FALSE(find_eq1(minus).has_value());
+  Tree cos_minus{{op(Symbol::Cos), op(Symbol::Sub), op(Symbol::SegmentId), op(Symbol::Time)}};
+  EXPECT_FALSE(find_eq1(cos_minus).has_value());
   EXPECT_FALSE(find_eq1(Tree{}).has_value());
+}
+
+// Forms equal to C1 · sin(ID + time + C2) through cos(u) = sin(u + π/2) and sin(−u) = sin(u + π),
+// checked numerically against the tree evaluator's meaning on a grid of (ID, time).
+TEST(Eq1, CosineAndNegatedArgumentsAreTheFormWithTheirPhase) {
+  struct Case {
+    Tree tree;
+    double c1, c2;
+  };
+  const double pi = std::numbers::pi;
+  const std::vector<Case> cases = {
+      // 0.5 · cos(ID + time + 0.2) = 0.5 · sin(ID + time + 0.2 + π/2)
+      {Tree{{op(Symbol::Mul), k(0.5), op(Symbol::Cos), op(Symbol::Add), op(Symbol::Add),
+             op(Symbol::SegmentId), op(Symbol::Time), k(0.2)}},
+       0.5, 0.2 + pi / 2},
+      // sin(0.3 − ID − time) = sin(ID + time − 0.3 + π)
+      {Tree{{op(Symbol::Sin), op(Symbol::Sub), op(Symbol::Sub), k(0.3), op(Symbol::SegmentId),
+             op(Symbol::Time)}},
+       1.0, -0.3 + pi},
+      // cos(−ID − time + 1) · 2 = 2 · sin(ID + time − 1 + π/2)
+      {Tree{{op(Symbol::Mul), op(Symbol::Cos), op(Symbol::Sub), op(Symbol::Sub), k(1.0),
+             op(Symbol::SegmentId), op(Symbol::Time), k(2.0)}},
+       2.0, -1.0 + pi / 2},
+  };
+  for (const Case& c : cases) {
+    const auto m = find_eq1(c.tree);
+    ASSERT_TRUE(m.has_value()) << to_infix(c.tree);
+    EXPECT_DOUBLE_EQ(m->c1, c.c1) << to_infix(c.tree);
+    EXPECT_NEAR(m->c2, c.c2, 1e-12) << to_infix(c.tree);
+    // The tree, evaluated as the controller does, equals C1 · sin(ID + time + C2).
+    for (double time = 0; time < 3; time += 0.37) {
+      TerminalInputs in;
+      in.time = time;
+      for (int seg = 0; seg < kSegmentCount; ++seg)
+        in.segment_id[seg] = 0.4 * seg;
+      const SegmentValues v = evaluate(c.tree, in);
+      for (int seg = 0; seg < kSegmentCount; ++seg)
+        EXPECT_NEAR(v[seg], m->c1 * std::sin(in.segment_id[seg] + time + m->c2), 1e-12);
+    }
+  }
+}
+
+TEST(Eq1, ATermOfTheOutputIsPreferredToANestedPart) {
+  // add(cos(sin(ID + time)), sub(lrf, mul(2, sin(ID + time)))): the first match in prefix order
+  // is nested in the cos; the second is a term of the output (through add and sub).
+  Tree t{{op(Symbol::Add), op(Symbol::Cos), op(Symbol::Sin), op(Symbol::Add), op(Symbol::SegmentId),
+          op(Symbol::Time), op(Symbol::Sub), op(Symbol::Lrf), op(Symbol::Mul), k(2.0),
+          op(Symbol::Sin), op(Symbol::Add), op(Symbol::SegmentId), op(Symbol::Time)}};
+  auto m = find_eq1(t);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(m->root, 8u);
+  EXPECT_EQ(m->placement, Eq1Placement::Term);
+  EXPECT_DOUBLE_EQ(m->c1, 2.0);
+  // Only the nested one: reported as such.
+  Tree nested{
+      {op(Symbol::Cos), op(Symbol::Sin), op(Symbol::Add), op(Symbol::SegmentId), op(Symbol::Time)}};
+  m = find_eq1(nested);
+  ASSERT_TRUE(m.has_value());
+  EXPECT_EQ(m->root, 1u);
+  EXPECT_EQ(m->placement, Eq1Placement::Nested);
 }
 
 TEST(Eq1, ConstantValueUsesProtectedDivision) {

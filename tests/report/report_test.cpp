@@ -226,7 +226,8 @@ TEST_F(ReportTest, BestGenomesShowInfixAndTheEq1Check) {
   EXPECT_NE(md.find("(no best.txt)"), std::string::npos) << md;
   EXPECT_NE(md.find("Eq. 1 form: not checked (no genome read)."), std::string::npos) << md;
 
-  // With genomes: gt run-02 has C1 · sin(ID + time + C2) in its horizontal tree, run-01 not.
+  // With genomes: gt run-02 has C1 · sin(ID + time + C2) as its horizontal output, run-01 one
+  // nested in a cos, canonical run-00 none.
   const auto n = [](Symbol s, double v = 0.0) { return Node{s, v}; };
   std::vector<BestOfRun> genomes(3);
   genomes[0] = {"gt", 2, {}};
@@ -235,22 +236,25 @@ TEST_F(ReportTest, BestGenomesShowInfixAndTheEq1Check) {
                                         n(Symbol::Time), n(Symbol::Constant, 1.5)};
   genomes[0].genome.vertical.nodes = {n(Symbol::Adf)};
   genomes[1] = {"gt", 1, {}};
-  genomes[1].genome.horizontal.nodes = {n(Symbol::Sin), n(Symbol::Time)};
+  genomes[1].genome.horizontal.nodes = {n(Symbol::Cos), n(Symbol::Sin), n(Symbol::Add),
+                                        n(Symbol::SegmentId), n(Symbol::Time)};
   genomes[1].genome.vertical.nodes = {n(Symbol::Adf)};
   genomes[2] = {"canonical", 0, {}};
   genomes[2].genome.horizontal.nodes = {n(Symbol::Lrf)};
   genomes[2].genome.vertical.nodes = {n(Symbol::Lrf)};
   md = best_genomes_markdown(ex, genomes, {});
   EXPECT_NE(
-      md.find("This genome has a part of the Eq. 1 form: horizontal: 0.45 · sin(ID + time + 1.5)."),
+      md.find("This genome has a part of the Eq. 1 form: horizontal: 0.45 · sin(ID + time + 1.5), "
+              "a term of the output."),
       std::string::npos)
       << md;
-  EXPECT_NE(md.find("Genomes with an Eq. 1 part: 1 of 2 finished runs; 1 of 2 successful (fitness "
-                    "> 100) runs."),
+  EXPECT_NE(md.find("Genomes with an Eq. 1 part: 2 of 2 finished runs (1 as a term of the "
+                    "output); 2 of 2 successful (fitness > 100) runs."),
             std::string::npos)
       << md;
   // canonical's best run (03) was not supplied; its run-00 was.
-  EXPECT_NE(md.find("Genomes with an Eq. 1 part: 0 of 1 finished runs; 0 of 0 successful"),
+  EXPECT_NE(md.find("Genomes with an Eq. 1 part: 0 of 1 finished runs (0 as a term of the "
+                    "output); 0 of 0 successful"),
             std::string::npos)
       << md;
 }

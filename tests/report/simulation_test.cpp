@@ -91,10 +91,10 @@ TEST_F(SimulationReportTest, RobustnessFigure6AndEq1InTheReport) {
   ASSERT_EQ(extras.figure6.size(), 2u);
   EXPECT_NE(extras.figure6[1].caption.find("**gt**: gt run-00: fitness "), std::string::npos)
       << extras.figure6[1].caption;
-  EXPECT_NE(extras.figure6[1].caption.find(
-                "map seed 1, trial seed " +
-                std::to_string(evolution_trial_seed(0, 2, Terrain::Rough, 0))),
-            std::string::npos)
+  EXPECT_NE(
+      extras.figure6[1].caption.find("map seed 1, trial seed " +
+                                     std::to_string(evolution_trial_seed(0, 2, Terrain::Rough, 0))),
+      std::string::npos)
       << extras.figure6[1].caption;
   EXPECT_NE(extras.figure6[1].caption.find(
                 "(its evolution map, rough terrain as at stage-2 generation 0; in evolution "
