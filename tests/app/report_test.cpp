@@ -4,7 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <regex>
+#include <sstream>
 #include <string>
 
 #include "run_helpers.hpp"
@@ -26,16 +26,24 @@ TEST(Report, Figure6ReproducesTheEvolutionFitnessOfEachBestRun) {
       run_command(snakebot_command("report " + out + " --robustness 0 --no-render"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string md = read_file(out + "/report/report.md");
-  // "**gt**: gt run-01: fitness 10.5 (ok), ... (its evolution map, ...; in evolution 10.5 over
-  // 1 trial(s))."
-  const std::regex caption(
-      R"(\*\*(\w+)\*\*: \w+ run-\d\d: fitness ([0-9.]+) \(ok\), map seed 1, trial seed \d+ )"
-      R"(\(its evolution map, (smooth|rough) terrain as at stage-2 generation \d+; in evolution )"
-      R"(([0-9.]+) over 1 trial\(s\)\)\.)");
+  // "**gt**: gt run-01: fitness 10.5 (ok), map seed 1, trial seed N (its evolution map, rough
+  // terrain as at stage-2 generation 1; in evolution 10.5 over 1 trial(s))."
+  const auto between = [](const std::string& line, const std::string& from, const std::string& to) {
+    const std::size_t a = line.find(from);
+    if (a == std::string::npos) return std::string("(no \"" + from + "\")");
+    const std::size_t b = line.find(to, a + from.size());
+    return line.substr(a + from.size(), b == std::string::npos ? b : b - a - from.size());
+  };
   int captions = 0;
-  for (auto it = std::sregex_iterator(md.begin(), md.end(), caption); it != std::sregex_iterator();
-       ++it, ++captions)
-    EXPECT_EQ((*it)[2].str(), (*it)[4].str()) << (*it)[0].str();
+  std::istringstream lines(md);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind("**", 0) != 0) continue;
+    ++captions;
+    EXPECT_THAT(line, HasSubstr("(ok), map seed 1, trial seed "));
+    EXPECT_THAT(line, HasSubstr("(its evolution map, "));
+    EXPECT_EQ(between(line, ": fitness ", " (ok)"), between(line, "in evolution ", " over 1 trial"))
+        << line;
+  }
   EXPECT_EQ(captions, 3) << md;
 
   const CommandResult unseen = run_command(
