@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "common/errors.hpp"
 
@@ -40,17 +41,38 @@ void apply_override(toml::table& table, std::string_view assignment) {
   const auto eq = assignment.find('=');
   const std::string where = "--set " + std::string(assignment);
   if (eq == std::string_view::npos || eq == 0) throw InputError(where + ": expected key=value");
-  std::string key(assignment.substr(0, eq));
+  // The key in TOML's own syntax: dotted, and quoted where a part holds a dot
+  // (set."gp.population_size"). Parsed by toml++ as `KEY = 0`, then read back part by part.
+  std::vector<std::string> parts;
+  try {
+    const toml::table shape =
+        toml::parse(std::string(assignment.substr(0, eq)) + " = 0", std::string_view(where));
+    for (const toml::table* level = &shape; level != nullptr;) {
+      if (level->size() != 1) throw InputError(where + ": expected one key before '='");
+      const toml::table* next = nullptr;
+      for (auto&& [part, node] : *level) {
+        parts.emplace_back(part.str());
+        next = node.as_table();
+      }
+      level = next;
+    }
+  } catch (const toml::parse_error& e) {
+    throw InputError(where + ": malformed key: " + std::string(e.description()));
+  }
   std::string value(assignment.substr(eq + 1));
-  key.erase(std::remove_if(key.begin(), key.end(), ::isspace), key.end());
   // Parse the value as TOML; a bare word that is not TOML is taken as a string.
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value, std::string_view(where));
   } catch (const toml::parse_error&) {
     try {
+      // The bare word without the spaces around it (`--set run.approach = gt`).
+      const auto first = value.find_first_not_of(" \t");
+      const auto last = value.find_last_not_of(" \t");
+      const std::string word =
+          first == std::string::npos ? std::string() : value.substr(first, last - first + 1);
       std::string quoted = "v = \"";
-      for (char c : value)
+      for (char c : word)
         quoted += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
       parsed = toml::parse(quoted + "\"", std::string_view(where));
     } catch (const toml::parse_error& e) {
@@ -59,13 +81,10 @@ void apply_override(toml::table& table, std::string_view assignment) {
   }
   // Walk the dotted path, creating tables.
   toml::table* t = &table;
-  std::size_t start = 0;
-  while (true) {
-    const auto dot = key.find('.', start);
-    const std::string part =
-        key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    const std::string& part = parts[i];
     if (part.empty()) throw InputError(where + ": empty key component");
-    if (dot == std::string::npos) {
+    if (i + 1 == parts.size()) {
       // Moved, not copied: a copy would lose the node's source ("--set ..."), used in errors.
       t->insert_or_assign(part, std::move(*parsed.get("v")));
       return;
@@ -77,7 +96,6 @@ void apply_override(toml::table& table, std::string_view assignment) {
     }
     if (!next->is_table()) throw InputError(where + ": \"" + part + "\" is not a table");
     t = next->as_table();
-    start = dot + 1;
   }
 }
 

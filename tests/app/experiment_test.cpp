@@ -97,5 +97,21 @@ TEST(Experiment, AllTasksStartedAtOnceInOneFolderSucceed) {
     EXPECT_THAT(e.path().filename().string(), ::testing::Not(HasSubstr(".tmp")));
 }
 
+// A run-config key for every run, from the command line: the [set] table's quoted dotted key.
+TEST(Experiment, CommandLineSetReachesRunConfigKeysThroughTheSetTable) {
+  const std::string out = scratch_dir("experiment_set") + "/exp";
+  const CommandResult r =
+      run_command(snakebot_command("experiment --config " + kSmokeExperiment + " --out " + out +
+                                   " --task 0 --set 'set.\"gp.population_size\"=12'"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(read_file(out + "/canonical/run-00/config.toml"), HasSubstr("population_size = 12"));
+  EXPECT_THAT(read_file(out + "/experiment.toml"), HasSubstr("'gp.population_size' = 12"));
+  const CommandResult bad =
+      run_command(snakebot_command("experiment --config " + kSmokeExperiment + " --out " + out +
+                                   "-bad --task 0 --set 'set.\"gp.population_sise\"=12'"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("unknown key \"gp.population_sise\""));
+}
+
 }  // namespace
 }  // namespace snakebot::testing

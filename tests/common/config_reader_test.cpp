@@ -78,6 +78,24 @@ TEST(ConfigReader, OverridesSetNestedValues) {
   EXPECT_THROW(apply_override(t, "novalue"), InputError);
 }
 
+TEST(ConfigReader, OverrideKeysAreTomlKeysWithQuotedParts) {
+  toml::table t;
+  // A part holding a dot is quoted, as in TOML: the experiment's [set] table takes such keys.
+  apply_override(t, R"(set."gp.population_size"=50)");
+  apply_override(t, R"( set . 'run.approach' = gt)");
+  const toml::table* set = t["set"].as_table();
+  ASSERT_NE(set, nullptr);
+  EXPECT_EQ((*set)["gp.population_size"].value<std::int64_t>(), 50);
+  EXPECT_EQ((*set)["run.approach"].value<std::string>(), "gt");
+  EXPECT_THAT(input_error_of([&] { apply_override(t, "gp..size=1"); }),
+              ::testing::StartsWith("--set gp..size=1: malformed key"));
+  EXPECT_THAT(input_error_of([&] { apply_override(t, R"(set."gp=1)"); }),
+              ::testing::StartsWith("--set set.\"gp=1: malformed key"));
+  apply_override(t, "a=1");
+  EXPECT_THAT(input_error_of([&] { apply_override(t, "a.b=2"); }),
+              HasSubstr("--set a.b=2: \"a\" is not a table"));
+}
+
 TEST(ConfigReader, ErrorsInOverridesNameTheOverride) {
   toml::table t = parse_toml_text("[gp]\nsize = 3\n", "c.toml");
   apply_override(t, "gp.bogus=1");
