@@ -73,6 +73,8 @@ TrialSpec unseen_corridor_trial(const UnseenTrial& t) {
 
 std::optional<EvolutionTrial> evolution_trial(const RunRecord& run) {
   const fs::path config = run.dir / "config.toml";
+  // config.toml is the effective config, every key written out by evolve; these fallbacks (the
+  // run config's defaults) only serve folders made by hand.
   std::uint64_t map_seed = 1;
   int trials = 1;
   if (fs::exists(config)) {
