@@ -6,7 +6,13 @@
 #include <memory>
 #include <string>
 
+#include "app/cluster.hpp"
 #include "app/commands.hpp"
+#include "common/errors.hpp"
+#include "common/genome_xml.hpp"
+#include "common/mpi_env.hpp"
+#include "common/protocol.hpp"
+#include "master/run_config.hpp"
 #include "report/report.hpp"
 #include "report/simulation.hpp"
 
@@ -26,6 +32,96 @@ struct ReportArgs {
   bool no_figure6 = false;
   report::Figure6Map figure6_map = report::Figure6Map::Evolution;
 };
+
+// The simulation settings the workers serve: those of the first finished run whose config.toml
+// reads (an experiment's runs share them; a run with other settings is simulated by the master).
+SimDef served_sim_def(const report::Experiment& ex) {
+  for (const report::ApproachRuns& a : ex.approaches)
+    for (const report::RunRecord& r : a.runs) {
+      if (!r.finished()) continue;
+      try {
+        return report::run_sim_def(r);
+      } catch (const InputError&) {
+        // The report lists the problem; another run may do.
+      }
+    }
+  return default_sim_def();
+}
+
+// The report's trials through the cluster's runner: jobs with the served settings go to the
+// workers (all at once), others run here.
+report::TrialBatch cluster_batch(JobRunner& runner, const SimDef& served) {
+  return [&runner, &served](const std::vector<report::TrialJob>& jobs) {
+    std::vector<TrialResult> results(jobs.size());
+    std::vector<std::string> requests;
+    std::vector<std::size_t> sent;
+    std::vector<report::TrialJob> here;
+    std::vector<std::size_t> kept;
+    for (std::size_t i = 0; i < jobs.size(); ++i) {
+      if (*jobs[i].def == served) {
+        requests.push_back(
+            encode_request(TrialRequest{jobs[i].trial, genome_to_xml(*jobs[i].genome)}));
+        sent.push_back(i);
+      } else {
+        here.push_back(jobs[i]);
+        kept.push_back(i);
+      }
+    }
+    if (!requests.empty()) {
+      std::fprintf(stderr, "report: %zu trials on %d job slot(s)\n", requests.size(),
+                   runner.parallelism());
+      const BatchResult batch = runner.run(requests);
+      if (batch.outcome != BatchOutcome::Complete)
+        throw RuntimeFailure("report: the trials were stopped");
+      for (std::size_t j = 0; j < sent.size(); ++j)
+        results[sent[j]] =
+            decode_result(batch.replies[j], "reply to report trial " + std::to_string(j));
+    }
+    const std::vector<TrialResult> local = report::run_trials_in_process(here);
+    for (std::size_t j = 0; j < kept.size(); ++j)
+      results[kept[j]] = local[j];
+    return results;
+  };
+}
+
+int run_report(const ReportArgs& args) {
+  MpiEnvironment mpi(nullptr, nullptr);
+  report::Experiment ex;
+  try {
+    ex = report::read_experiment(args.dir);
+  } catch (const InputError&) {
+    // Every rank reads the same folder and fails alike; only the master says so.
+    if (mpi.rank() == 0) throw;
+    return static_cast<int>(ExitCode::BadInput);
+  }
+  RunConfig served;
+  served.sim = served_sim_def(ex);
+  served.gp.limits = report::best_genome_rules().limits;
+  return run_cluster(mpi, served, [&](JobRunner& runner) {
+    report::ReportOptions options;
+    options.success_threshold = args.threshold;
+    options.effort_z = args.z;
+    if (args.population > 0) options.population = args.population;
+    options.rendering = args.no_render ? report::Rendering::ScriptsOnly : report::Rendering::Render;
+    const std::filesystem::path out = args.out.empty() ? std::filesystem::path(args.dir) / "report"
+                                                       : std::filesystem::path(args.out);
+    report::SimulationOptions sim;
+    sim.robustness_trials = args.robustness;
+    sim.report_seed = args.report_seed;
+    sim.figure6 = !args.no_figure6;
+    sim.figure6_map = args.figure6_map;
+    sim.success_threshold = args.threshold;
+    std::filesystem::create_directories(out);
+    const report::ReportExtras extras = report::simulate_report_extras(
+        ex, out, sim, options.rendering, cluster_batch(runner, served.sim));
+    const report::ReportResult r = report::write_report(ex, out, options, extras);
+    std::printf("report: %s (%d finished, %d unfinished runs)\n", r.markdown.string().c_str(),
+                r.finished_runs, r.unfinished_runs);
+    if (!r.figure5.rendered && options.rendering == report::Rendering::Render)
+      std::fprintf(stderr, "report: figure 5 not rendered: %s\n", r.figure5.message.c_str());
+    return 0;
+  });
+}
 
 }  // namespace
 
@@ -59,35 +155,7 @@ void add_report_command(CLI::App& app, CommandRun& run) {
                   "Figure 6 on the run's own map, as evolved (evolution), or on unseen map 0")
       ->transform(CLI::CheckedTransformer(maps, CLI::ignore_case))
       ->default_str("evolution");
-  cmd->callback([&run, args] {
-    run = [args] {
-      report::ReportOptions options;
-      options.success_threshold = args->threshold;
-      options.effort_z = args->z;
-      if (args->population > 0) options.population = args->population;
-      options.rendering =
-          args->no_render ? report::Rendering::ScriptsOnly : report::Rendering::Render;
-      const report::Experiment ex = report::read_experiment(args->dir);
-      const std::filesystem::path out = args->out.empty()
-                                            ? std::filesystem::path(args->dir) / "report"
-                                            : std::filesystem::path(args->out);
-      report::SimulationOptions sim;
-      sim.robustness_trials = args->robustness;
-      sim.report_seed = args->report_seed;
-      sim.figure6 = !args->no_figure6;
-      sim.figure6_map = args->figure6_map;
-      sim.success_threshold = args->threshold;
-      std::filesystem::create_directories(out);
-      const report::ReportExtras extras =
-          report::simulate_report_extras(ex, out, sim, options.rendering);
-      const report::ReportResult r = report::write_report(ex, out, options, extras);
-      std::printf("report: %s (%d finished, %d unfinished runs)\n", r.markdown.string().c_str(),
-                  r.finished_runs, r.unfinished_runs);
-      if (!r.figure5.rendered && options.rendering == report::Rendering::Render)
-        std::fprintf(stderr, "report: figure 5 not rendered: %s\n", r.figure5.message.c_str());
-      return 0;
-    };
-  });
+  cmd->callback([&run, args] { run = [args] { return run_report(*args); }; });
 }
 
 }  // namespace snakebot::app

@@ -55,6 +55,7 @@ struct PhysicsDef {
   double snake_length_m() const;  // end to end when stretched: 14 spacings + 2 radii, m
   double substep_s() const { return control_step_s / substeps_per_control; }
   int control_steps() const;  // control steps in a trial (16 s / 40 ms = 400)
+  bool operator==(const PhysicsDef&) const = default;
 };
 
 // Whether a lid closes the corridor at the walls' height, so that nothing can climb out.
@@ -89,6 +90,7 @@ struct SceneDef {
   double rough_height_min_m = 0.005;  // m
   double rough_height_max_m = 0.02;   // m
   double rough_friction = 1.0;        // Coulomb coefficient of the small boxes
+  bool operator==(const SceneDef&) const = default;
 };
 
 // The units of the GP terminals: what value `time` and `segment_ID` take, in rad, so that the
@@ -96,12 +98,14 @@ struct SceneDef {
 struct TerminalUnits {
   double time_rad_per_s = 3.5 * 3.141592653589793;  // time terminal = this x t (t in s), rad/s
   double segment_id_rad = 0.55;                     // segment_ID = this x index (0..14), rad
+  bool operator==(const TerminalUnits&) const = default;
 };
 
 struct SimDef {
   PhysicsDef physics;
   SceneDef scene;
   TerminalUnits units;
+  bool operator==(const SimDef&) const = default;
 };
 
 PhysicsDef default_physics_def();

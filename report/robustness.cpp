@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 
+#include "common/errors.hpp"
 #include "common/random.hpp"
 
 namespace snakebot::report {
@@ -21,15 +22,19 @@ std::vector<UnseenTrial> unseen_trials(std::uint64_t report_seed, int n) {
 
 std::vector<std::vector<double>> reevaluate(const std::vector<BestOfRun>& genomes,
                                             const std::vector<UnseenTrial>& trials,
-                                            const TrialEvaluator& evaluate) {
-  std::vector<std::vector<double>> out;
-  out.reserve(genomes.size());
-  for (const BestOfRun& g : genomes) {
-    std::vector<double> row;
+                                            const RobustnessEvaluator& evaluate) {
+  std::vector<RobustnessJob> jobs;
+  jobs.reserve(genomes.size() * trials.size());
+  for (std::size_t g = 0; g < genomes.size(); ++g)
     for (const UnseenTrial& t : trials)
-      row.push_back(evaluate(g.genome, t));
-    out.push_back(std::move(row));
-  }
+      jobs.push_back({g, t});
+  const std::vector<double> fitness = jobs.empty() ? std::vector<double>{} : evaluate(jobs);
+  if (fitness.size() != jobs.size())
+    throw RuntimeFailure("robustness: " + std::to_string(fitness.size()) + " results for " +
+                         std::to_string(jobs.size()) + " trials");
+  std::vector<std::vector<double>> out(genomes.size());
+  for (std::size_t j = 0; j < jobs.size(); ++j)
+    out[jobs[j].genome].push_back(fitness[j]);
   return out;
 }
 

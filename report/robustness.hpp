@@ -1,9 +1,10 @@
 // Robustness (the paper's qualitative "re-run on maps with differently arranged obstacles", made
 // quantitative): every best-of-run genome re-evaluated on N unseen corridor maps with unseen trial
 // seeds, summarised per approach. The simulation is the caller's: it passes an evaluator, so this
-// library does not depend on the worker.
+// part does not depend on the worker.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -32,13 +33,21 @@ struct UnseenTrial {
 // evolution, so these maps and seeds are unseen by construction.
 std::vector<UnseenTrial> unseen_trials(std::uint64_t report_seed, int n);
 
-// Fitness of one genome in one unseen trial (the caller runs the simulation).
-using TrialEvaluator = std::function<double(const Genome&, const UnseenTrial&)>;
+// One re-evaluation: genome `genome` (an index into the genomes given) in an unseen trial.
+struct RobustnessJob {
+  std::size_t genome = 0;
+  UnseenTrial trial;
+};
 
-// The fitness of every genome in every trial: result[g][t].
+// The fitness of each job, in the order given (the caller runs the simulation, all at once, so
+// that it can spread the jobs over workers).
+using RobustnessEvaluator = std::function<std::vector<double>(const std::vector<RobustnessJob>&)>;
+
+// The fitness of every genome in every trial: result[g][t]. One call of `evaluate` with every
+// (genome, trial) pair, genome by genome. RuntimeFailure if it returns another number of values.
 std::vector<std::vector<double>> reevaluate(const std::vector<BestOfRun>& genomes,
                                             const std::vector<UnseenTrial>& trials,
-                                            const TrialEvaluator& evaluate);
+                                            const RobustnessEvaluator& evaluate);
 
 struct RobustnessRow {
   std::string approach;

@@ -18,14 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// Genomes as evolved may be larger than the defaults allow (GT adds depth): read any valid one.
-GenomeRules permissive_rules() {
-  GenomeRules rules{Sensing::On, TreeLimits{}};
-  rules.limits.max_depth = 1000;
-  rules.limits.max_size = 1000000;
-  return rules;
-}
-
 const RunRecord* find_run(const Experiment& ex, const std::string& approach, int index) {
   for (const ApproachRuns& a : ex.approaches)
     if (a.name == approach)
@@ -43,6 +35,23 @@ ObstacleKind classify(const BoxSpec& b, double half_width) {
 
 }  // namespace
 
+GenomeRules best_genome_rules() {
+  GenomeRules rules{Sensing::On, TreeLimits{}};
+  rules.limits.max_depth = 1000;
+  rules.limits.max_size = 1000000;
+  return rules;
+}
+
+std::vector<TrialResult> run_trials_in_process(const std::vector<TrialJob>& jobs) {
+  std::vector<TrialResult> results;
+  results.reserve(jobs.size());
+  for (const TrialJob& job : jobs) {
+    TrialRunner runner(*job.def);
+    results.push_back(runner.run(*job.genome, job.trial));
+  }
+  return results;
+}
+
 BestGenomes read_best_genomes(const Experiment& ex) {
   BestGenomes out;
   for (const ApproachRuns& a : ex.approaches)
@@ -51,7 +60,7 @@ BestGenomes read_best_genomes(const Experiment& ex) {
       const fs::path path = r.dir / "best.xml";
       try {
         out.genomes.push_back(
-            {a.name, r.index, read_genome_file(path.string(), permissive_rules())});
+            {a.name, r.index, read_genome_file(path.string(), best_genome_rules())});
       } catch (const InputError& e) {
         out.problems.push_back(e.what());
       }
@@ -134,7 +143,8 @@ Figure6Panel write_figure6(const fs::path& out_dir, const std::string& name,
 }
 
 ReportExtras simulate_report_extras(const Experiment& ex, const fs::path& out_dir,
-                                    const SimulationOptions& options, Rendering rendering) {
+                                    const SimulationOptions& options, Rendering rendering,
+                                    const TrialBatch& batch) {
   ReportExtras extras;
   BestGenomes best = read_best_genomes(ex);
   extras.best_genomes = best.genomes;
@@ -209,18 +219,20 @@ ReportExtras simulate_report_extras(const Experiment& ex, const fs::path& out_di
   }
 
   if (options.robustness_trials > 0 && !usable.empty()) {
-    std::size_t done = 0;
-    const auto fitness =
-        reevaluate(usable, trials, [&](const Genome& genome, const UnseenTrial& t) {
-          // Find the SimDef of the genome being evaluated: reevaluate goes genome by genome.
-          const BestOfRun& g = usable[done / trials.size()];
-          ++done;
-          if (done % trials.size() == 1 || trials.size() == 1)
-            std::fprintf(stderr, "report: robustness %s run-%02d (%zu of %zu genomes)\n",
-                         g.approach.c_str(), g.run, (done - 1) / trials.size() + 1, usable.size());
-          TrialRunner runner(defs.at({g.approach, g.run}));
-          return runner.run(genome, unseen_corridor_trial(t)).fitness;
-        });
+    std::fprintf(stderr, "report: robustness: %zu genomes x %zu unseen trials\n", usable.size(),
+                 trials.size());
+    const auto fitness = reevaluate(usable, trials, [&](const std::vector<RobustnessJob>& jobs) {
+      std::vector<TrialJob> trial_jobs;
+      for (const RobustnessJob& j : jobs) {
+        const BestOfRun& g = usable[j.genome];
+        trial_jobs.push_back(
+            {&g.genome, &defs.at({g.approach, g.run}), unseen_corridor_trial(j.trial)});
+      }
+      std::vector<double> f;
+      for (const TrialResult& r : batch(trial_jobs))
+        f.push_back(r.fitness);
+      return f;
+    });
     extras.robustness = robustness_table(usable, fitness, options.success_threshold);
     char note[512];
     std::snprintf(note, sizeof note,

@@ -5,10 +5,12 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "common/genome_rules.hpp"
 #include "common/sim_def.hpp"
 #include "common/trial_types.hpp"
 #include "report/figure6.hpp"
@@ -42,6 +44,25 @@ struct EvolutionTrial {
 // naming file, line and key for a bad config.toml.
 std::optional<EvolutionTrial> evolution_trial(const RunRecord& run);
 
+// One trial for the report to run: a genome (alive for the call), the simulation settings of the
+// run that evolved it, and the trial.
+struct TrialJob {
+  const Genome* genome = nullptr;
+  const SimDef* def = nullptr;
+  TrialSpec trial;
+};
+
+// Runs the jobs and returns their results in the same order. The report hands all of its
+// robustness trials over at once, so that `snakebot report` under mpirun can spread them.
+using TrialBatch = std::function<std::vector<TrialResult>(const std::vector<TrialJob>&)>;
+
+// The batch run in this process, one trial after the other.
+std::vector<TrialResult> run_trials_in_process(const std::vector<TrialJob>& jobs);
+
+// The rules best.xml files are read with: any valid genome, sensing allowed, generous limits
+// (GT's genomes may be larger than the default limits allow).
+GenomeRules best_genome_rules();
+
 struct BestGenomes {
   std::vector<BestOfRun> genomes;     // of finished runs, in experiment order
   std::vector<std::string> problems;  // best.xml files that could not be read, with the reason
@@ -65,10 +86,11 @@ Figure6Panel write_figure6(const std::filesystem::path& out_dir, const std::stri
                            const TrialSpec& trial, Rendering rendering);
 
 // Everything the simulation adds to a report: best genomes (for the Eq. 1 check), Figure 6 for
-// the best finished run of each approach (on the map `options.figure6_map` says), and the
-// robustness table. Progress goes
-// to stderr (a robustness pass is N trials per finished run).
+// the best finished run of each approach (on the map `options.figure6_map` says, in this
+// process), and the robustness table (its N trials per finished run through `batch`). Progress
+// goes to stderr.
 ReportExtras simulate_report_extras(const Experiment& ex, const std::filesystem::path& out_dir,
-                                    const SimulationOptions& options, Rendering rendering);
+                                    const SimulationOptions& options, Rendering rendering,
+                                    const TrialBatch& batch = run_trials_in_process);
 
 }  // namespace snakebot::report

@@ -8,11 +8,12 @@
 #     --max-parallel P   at most P array tasks at once (default: no limit)
 #     --report-after D   afterok (default: the report waits for every task to succeed) or afterany
 #     --report-args "…"  options for `snakebot report` (e.g. "--robustness 10")
+#     --report-ntasks K  ranks of the report job (default 1; K-1 of them run the robustness trials)
 #     --sbatch-args "…"  more sbatch options for both jobs (e.g. "--partition=long --account=x")
 # Prints the two job ids. Submitting again with the same DIR finishes what was interrupted.
 set -euo pipefail
 home="$(cd "$(dirname "$0")/.." && pwd)"
-ntasks=4 time=02:00:00 launcher=srun parallel="" after=afterok extra="" report_args=""
+ntasks=4 time=02:00:00 launcher=srun parallel="" after=afterok extra="" report_args="" report_ntasks=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --ntasks) ntasks=$2 ;;
@@ -21,6 +22,7 @@ while [ $# -gt 0 ]; do
     --max-parallel) parallel="%$2" ;;
     --report-after) after=$2 ;;
     --report-args) report_args=$2 ;;
+    --report-ntasks) report_ntasks=$2 ;;
     --sbatch-args) extra=$2 ;;
     --*) echo "submit.sh: unknown option $1" >&2; exit 2 ;;
     *) break ;;
@@ -32,6 +34,7 @@ config=${1:?$usage}
 dir=${2:?$usage}
 shift 2
 case "$after" in afterok | afterany) ;; *) echo "submit.sh: --report-after afterok|afterany" >&2; exit 2 ;; esac
+case "$report_ntasks" in '' | *[!0-9]* | 0) echo "submit.sh: --report-ntasks takes a positive integer, not '$report_ntasks'" >&2; exit 2 ;; esac
 case "$launcher" in
   srun) signal="TERM@180" ;;
   mpirun) signal="B:USR1@180" ;;
@@ -54,6 +57,7 @@ array=$(sbatch --parsable $extra --array="0-$((count - 1))$parallel" --ntasks="$
 array=${array%%;*}
 # shellcheck disable=SC2086  # --sbatch-args and --report-args are words
 report=$(sbatch --parsable $extra --dependency="$after:$array" --kill-on-invalid-dep=no --chdir="$dir" \
+  --ntasks="$report_ntasks" \
   --output="$dir/slurm-logs/report-%j.out" --export=ALL "$home/slurm/report.sbatch" "$dir" $report_args)
 report=${report%%;*}
 echo "array $array ($count tasks) report $report"

@@ -1,9 +1,11 @@
 // `snakebot report` on a real (smoke) experiment: Figure 6 re-runs each approach's best genome in
 // the very trial the evolution evaluated it in, so with one trial per genome it reproduces the
-// run's best fitness; --figure6-map unseen moves it to unseen map 0; bad options exit 2.
+// run's best fitness; --figure6-map unseen moves it to unseen map 0; bad options exit 2; under
+// mpirun the robustness trials are spread over workers with the same results.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 #include <string>
 
@@ -55,6 +57,29 @@ TEST(Report, Figure6ReproducesTheEvolutionFitnessOfEachBestRun) {
       run_command(snakebot_command("report " + out + " --figure6-map sideways"));
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_THAT(bad.output, HasSubstr("--figure6-map"));
+}
+
+// Under mpirun the robustness trials go to the workers: the same numbers as on one rank.
+TEST(Report, RobustnessUnderMpiMatchesOneRank) {
+  const std::string base = scratch_dir("report_mpi");
+  const std::string out = base + "/exp";
+  const CommandResult ran =
+      run_command(snakebot_command("experiment --config " + kSmokeExperiment + " --out " + out, 3));
+  ASSERT_EQ(ran.exit_code, 0) << ran.output;
+  const std::string args = " --robustness 3 --no-render --no-figure6 --out ";
+  const CommandResult one = run_command(snakebot_command("report " + out + args + base + "/r1"));
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const CommandResult three =
+      run_command(snakebot_command("report " + out + args + base + "/r3", 3));
+  ASSERT_EQ(three.exit_code, 0) << three.output;
+  EXPECT_THAT(three.output, HasSubstr("report: 18 trials on 2 job slot(s)"));
+  const std::string trials = read_file(base + "/r1/robustness_trials.csv");
+  EXPECT_GT(std::count(trials.begin(), trials.end(), '\n'), 18) << trials;
+  EXPECT_EQ(read_file(base + "/r3/robustness_trials.csv"), trials);
+  EXPECT_EQ(read_file(base + "/r3/robustness.csv"), read_file(base + "/r1/robustness.csv"));
+
+  const CommandResult missing = run_command(snakebot_command("report " + base + "/none", 3));
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 #include "report/robustness.hpp"
 
+#include "common/errors.hpp"
+
 #include <gtest/gtest.h>
 
 #include <set>
@@ -33,9 +35,15 @@ TEST(Robustness, ReevaluatesEveryGenomeOnEveryTrialAndSummarisesPerApproach) {
   genomes[2].genome.lrf.alleles = {1, 2, 3};
   const auto trials = unseen_trials(9, 3);
   // A stand-in simulation: fitness from the genome's first allele and the trial index.
-  const auto fitness = reevaluate(genomes, trials, [](const Genome& g, const UnseenTrial& t) {
-    return 90.0 + 10.0 * g.lrf.alleles[0] + 10.0 * t.index;
+  std::size_t calls = 0;
+  const auto fitness = reevaluate(genomes, trials, [&](const std::vector<RobustnessJob>& jobs) {
+    ++calls;
+    std::vector<double> f;
+    for (const RobustnessJob& j : jobs)
+      f.push_back(90.0 + 10.0 * genomes[j.genome].genome.lrf.alleles[0] + 10.0 * j.trial.index);
+    return f;
   });
+  EXPECT_EQ(calls, 1u) << "one batch, so that it can be spread over workers";
   ASSERT_EQ(fitness.size(), 3u);
   EXPECT_EQ(fitness[0], (std::vector<double>{90, 100, 110}));
   EXPECT_EQ(fitness[2], (std::vector<double>{100, 110, 120}));
@@ -53,6 +61,13 @@ TEST(Robustness, ReevaluatesEveryGenomeOnEveryTrialAndSummarisesPerApproach) {
   const std::string md = robustness_markdown(rows, 100.0);
   EXPECT_NE(md.find("| gt | 2 | 6 | 105.0 | 90.0 | 95.0 | 50.0% |"), std::string::npos) << md;
   EXPECT_NE(robustness_csv(rows).find("\ngt,2,6,105,90,95,0.5\n"), std::string::npos);
+}
+
+TEST(Robustness, AnEvaluatorThatLosesResultsIsAFailure) {
+  std::vector<BestOfRun> genomes(2);
+  EXPECT_THROW(reevaluate(genomes, unseen_trials(1, 2),
+                          [](const std::vector<RobustnessJob>&) { return std::vector<double>{1}; }),
+               RuntimeFailure);
 }
 
 }  // namespace

@@ -83,7 +83,7 @@ preempt_and_resume run-mpirun mpirun --signal=B:USR1@60
 
 # C. The whole set through submit.sh: the smoke experiment (3 approaches x 2 runs), then the report.
 experiment="$root/configs/smoke-experiment.toml"
-submitted=$("$root/slurm/submit.sh" --ntasks 1 --time 00:05:00 --report-args "--robustness 2" "$experiment" exp) ||
+submitted=$("$root/slurm/submit.sh" --ntasks 1 --time 00:05:00 --report-args "--robustness 2" --report-ntasks 2 "$experiment" exp) ||
   fail "submit.sh failed"
 echo "$submitted"
 array=$(echo "$submitted" | sed -n 's/^array \([0-9]*\) .*/\1/p')
@@ -99,6 +99,8 @@ if [ -n "$report" ]; then
   done < <("$SNAKEBOT" experiment --config "$experiment" --out "$scratch/exp" --list-tasks)
   [ "$total" -eq 6 ] || fail "the smoke experiment has $total tasks, not 6"
   [ -s exp/report/fig5.png ] || fail "no exp/report/fig5.png"
+  # Two report tasks: the robustness trials (6 genomes x 2) ran on the one worker rank.
+  grep -q "report: 12 trials on 1 job slot(s)" exp/slurm-logs/report-*.out || fail "report job did not spread its trials: $(cat exp/slurm-logs/report-*.out)"
   grep -q "All $total runs finished." exp/report/report.md 2>/dev/null || fail "exp/report/report.md missing or partial"
   echo "submit.sh: array $array and report $report COMPLETED, $total runs finished, report written ($((SECONDS - start)) s)"
 else
