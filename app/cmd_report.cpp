@@ -1,4 +1,5 @@
-// `snakebot report DIR`: the experiment report (Table 2, Figure 5, ...) into DIR/report/.
+// `snakebot report DIR`: the experiment report (Table 2, Figure 5, ...) into DIR/report/. Under
+// mpirun the robustness trials run on the worker ranks.
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
