@@ -48,8 +48,7 @@ int run_master(const EvolveArgs& a, const RunConfig& config, JobRunner& runner) 
   return 0;
 }
 
-int run_evolve(const EvolveArgs& a) {
-  MpiEnvironment mpi(nullptr, nullptr);
+int run_evolve(const EvolveArgs& a, const MpiEnvironment& mpi) {
   // Every rank handles the stop signals: workers keep serving until the master's Stop.
   install_stop_handlers();
   const bool master = mpi.rank() == 0;
@@ -66,7 +65,7 @@ int run_evolve(const EvolveArgs& a) {
 
 }  // namespace
 
-void add_evolve_command(CLI::App& app, CommandRun& run) {
+void add_evolve_command(CLI::App& app, CommandRun& run, MpiSession& mpi) {
   auto args = std::make_shared<EvolveArgs>();
   CLI::App* cmd = app.add_subcommand(
       "evolve", "Run one evolution (start with --config/--out, or continue with --resume)");
@@ -80,14 +79,14 @@ void add_evolve_command(CLI::App& app, CommandRun& run) {
       ->take_all();
   cmd->add_flag("--fallback-previous", args->fallback_previous,
                 "With --resume: use checkpoint.prev.xml if checkpoint.xml is corrupt");
-  cmd->callback([args, cmd, &run] {
+  cmd->callback([args, cmd, &run, &mpi] {
     if (args->resume.empty() && (args->config.empty() || args->out.empty()))
       throw CLI::ValidationError("evolve", "needs --config FILE --out DIR, or --resume DIR");
     if (!args->resume.empty() && !args->out.empty())
       throw CLI::ValidationError("evolve",
                                  "--resume continues a run in its own folder; drop --out");
     (void)cmd;
-    run = [args] { return run_evolve(*args); };
+    run = [args, &mpi] { return run_evolve(*args, mpi.get()); };
   });
 }
 

@@ -85,8 +85,7 @@ int run_tasks(const ExperimentArgs& a, const Experiment& e, JobRunner& runner) {
   return 0;
 }
 
-int run_experiment(const ExperimentArgs& a) {
-  MpiEnvironment mpi(nullptr, nullptr);
+int run_experiment(const ExperimentArgs& a, const MpiEnvironment& mpi) {
   install_stop_handlers();
   Experiment e;
   try {
@@ -113,7 +112,7 @@ int run_experiment(const ExperimentArgs& a) {
 
 }  // namespace
 
-void add_experiment_command(CLI::App& app, CommandRun& run) {
+void add_experiment_command(CLI::App& app, CommandRun& run, MpiSession& mpi) {
   auto args = std::make_shared<ExperimentArgs>();
   CLI::App* cmd =
       app.add_subcommand("experiment",
@@ -128,7 +127,8 @@ void add_experiment_command(CLI::App& app, CommandRun& run) {
                   "Run only task N (0-based, approaches x runs in order; the Slurm array index)");
   cmd->add_flag("--list-tasks", args->list_tasks,
                 "Print every task: index, approach, run, seed, folder; run nothing");
-  cmd->callback([args, &run] { run = [args] { return run_experiment(*args); }; });
+  cmd->callback(
+      [args, &run, &mpi] { run = [args, &mpi] { return run_experiment(*args, mpi.get()); }; });
 }
 
 }  // namespace snakebot::app

@@ -85,8 +85,7 @@ report::TrialBatch cluster_batch(JobRunner& runner, const SimDef& served) {
   };
 }
 
-int run_report(const ReportArgs& args) {
-  MpiEnvironment mpi(nullptr, nullptr);
+int run_report(const ReportArgs& args, const MpiEnvironment& mpi) {
   report::Experiment ex;
   try {
     ex = report::read_experiment(args.dir);
@@ -126,7 +125,7 @@ int run_report(const ReportArgs& args) {
 
 }  // namespace
 
-void add_report_command(CLI::App& app, CommandRun& run) {
+void add_report_command(CLI::App& app, CommandRun& run, MpiSession& mpi) {
   auto args = std::make_shared<ReportArgs>();
   CLI::App* cmd = app.add_subcommand(
       "report",
@@ -156,7 +155,8 @@ void add_report_command(CLI::App& app, CommandRun& run) {
                   "Figure 6 on the run's own map, as evolved (evolution), or on unseen map 0")
       ->transform(CLI::CheckedTransformer(maps, CLI::ignore_case))
       ->default_str("evolution");
-  cmd->callback([&run, args] { run = [args] { return run_report(*args); }; });
+  cmd->callback(
+      [&run, &mpi, args] { run = [args, &mpi] { return run_report(*args, mpi.get()); }; });
 }
 
 }  // namespace snakebot::app

@@ -5,10 +5,28 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <optional>
+
+#include "common/mpi_env.hpp"
 
 namespace snakebot::app {
 
 using CommandRun = std::function<int()>;
+
+// The process's MPI session, for the commands that use MPI (evolve, experiment, report): started
+// by the first get(), ended (MPI_Finalize) when main's session object goes out of scope. That is
+// after main has printed a failed command's error: under mpirun the master's message is out
+// before the ranks that failed alike end the job.
+class MpiSession {
+ public:
+  const MpiEnvironment& get() {
+    if (!env_) env_.emplace(nullptr, nullptr);
+    return *env_;
+  }
+
+ private:
+  std::optional<MpiEnvironment> env_;
+};
 
 void add_version_command(CLI::App& app, CommandRun& run);
 // `snakebot show GENOME.xml [--raw]`: a genome's trees as infix and its decoded LRF parameters.
@@ -16,8 +34,8 @@ void add_show_command(CLI::App& app, CommandRun& run);
 // `snakebot eval GENOME.xml [--scene plain|corridor] [--rough] [--map-seed N] [--trial-seed N]
 // [--trials N] [--trajectory FILE.csv] [--json] [--config FILE]`: trials of one genome.
 void add_eval_command(CLI::App& app, CommandRun& run);
-void add_evolve_command(CLI::App& app, CommandRun& run);
-void add_experiment_command(CLI::App& app, CommandRun& run);
-void add_report_command(CLI::App& app, CommandRun& run);
+void add_evolve_command(CLI::App& app, CommandRun& run, MpiSession& mpi);
+void add_experiment_command(CLI::App& app, CommandRun& run, MpiSession& mpi);
+void add_report_command(CLI::App& app, CommandRun& run, MpiSession& mpi);
 
 }  // namespace snakebot::app

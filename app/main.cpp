@@ -12,13 +12,15 @@ int main(int argc, char** argv) {
   CLI::App app{"snakebot: genetic-transposition GP for a simulated snake-like robot (ODE + MPI)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", SNAKEBOT_VERSION);
+  // Declared first, so it ends last: MPI_Finalize after the error message below.
+  snakebot::app::MpiSession mpi;
   snakebot::app::CommandRun run;
   snakebot::app::add_version_command(app, run);
   snakebot::app::add_show_command(app, run);
   snakebot::app::add_eval_command(app, run);
-  snakebot::app::add_evolve_command(app, run);
-  snakebot::app::add_experiment_command(app, run);
-  snakebot::app::add_report_command(app, run);
+  snakebot::app::add_evolve_command(app, run, mpi);
+  snakebot::app::add_experiment_command(app, run, mpi);
+  snakebot::app::add_report_command(app, run, mpi);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -27,6 +27,8 @@ TEST(Report, Figure6ReproducesTheEvolutionFitnessOfEachBestRun) {
   const CommandResult r =
       run_command(snakebot_command("report " + out + " --robustness 0 --no-render"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output,
+              HasSubstr("report: " + out + "/report/report.md (6 finished, 0 unfinished"));
   const std::string md = read_file(out + "/report/report.md");
   // "**gt**: gt run-01: fitness 10.5 (ok), map seed 1, trial seed N (its evolution map, rough
   // terrain as at stage-2 generation 1; in evolution 10.5 over 1 trial(s))."
@@ -80,6 +82,13 @@ TEST(Report, RobustnessUnderMpiMatchesOneRank) {
 
   const CommandResult missing = run_command(snakebot_command("report " + base + "/none", 3));
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  // A folder without run folders (an approach folder, not the experiment's) is bad input.
+  // Under mpirun the master's message is printed before MPI ends (every rank fails alike).
+  const CommandResult empty = run_command(snakebot_command("report " + out + "/gt", 3));
+  EXPECT_EQ(empty.exit_code, 2) << empty.output;
+  EXPECT_THAT(empty.output, HasSubstr("/gt: no run folders")) << empty.output;
+  const CommandResult empty_one = run_command(snakebot_command("report " + out + "/gt"));
+  EXPECT_EQ(empty_one.exit_code, 2) << empty_one.output;
 }
 
 }  // namespace

@@ -283,17 +283,5 @@ TEST_F(ReportTest, PopulationOptionOverridesAndMissingPopulationIsSaid) {
       std::string::npos);
 }
 
-TEST_F(ReportTest, CommandLineWritesTheReport) {
-  const std::string cmd = std::string(SNAKEBOT_BINARY) + " report --no-render " + dir_.string() +
-                          " > " + (dir_ / "out.txt").string() + " 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(dir_ / "out.txt");
-  EXPECT_TRUE(fs::exists(dir_ / "report" / "report.md"));
-  EXPECT_NE(slurp(dir_ / "out.txt").find("7 finished, 0 unfinished"), std::string::npos);
-  const std::string bad =
-      std::string(SNAKEBOT_BINARY) + " report " + (dir_ / "gt").string() + " > /dev/null 2>&1";
-  // A folder without run folders is bad input: exit code 2.
-  EXPECT_EQ(WEXITSTATUS(std::system(bad.c_str())), 2);
-}
-
 }  // namespace
 }  // namespace snakebot::report
