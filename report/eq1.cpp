@@ -51,10 +51,10 @@ void collect_sum(const Tree& t, std::size_t i, double sign, SumTerms& terms) {
   terms.ok = false;
 }
 
-// The wave at `i` — sin or cos of ±(ID + time) + C — as amplitude and phase of
-// sin(ID + time + phase): cos(u) = sin(u + π/2), sin(−u) = sin(u + π), cos(−u) = cos(u).
-// ID − time (the wave running the other way) is not the form.
-std::optional<std::pair<double, double>> wave(const Tree& t, std::size_t i) {
+// The phase of the wave at `i` — sin or cos of ±(ID + time) + C — as sin(ID + time + phase):
+// cos(u) = sin(u + π/2), sin(−u) = sin(u + π), cos(−u) = cos(u). ID − time (the wave running the
+// other way) is not the form.
+std::optional<double> wave_phase(const Tree& t, std::size_t i) {
   const Symbol s = t.nodes[i].symbol;
   if (s != Symbol::Sin && s != Symbol::Cos) return std::nullopt;
   SumTerms terms;
@@ -66,18 +66,18 @@ std::optional<std::pair<double, double>> wave(const Tree& t, std::size_t i) {
   double phase = negated ? -terms.constant : terms.constant;
   if (s == Symbol::Cos) phase += 0.5 * std::numbers::pi;
   if (s == Symbol::Sin && negated) phase += std::numbers::pi;
-  return std::pair(1.0, phase);
+  return phase;
 }
 
 std::optional<Eq1Match> match_at(const Tree& t, std::size_t i) {
   // A bare wave is the form with C1 = 1.
-  if (const auto w = wave(t, i)) return Eq1Match{i, w->first, w->second};
+  if (const auto phase = wave_phase(t, i)) return Eq1Match{i, 1.0, *phase};
   if (t.nodes[i].symbol != Symbol::Mul) return std::nullopt;
   const auto [l, r] = children(t, i);
   for (const auto& [factor, sine] : {std::pair(l, r), std::pair(r, l)}) {
     const auto c1 = constant_value(t, factor);
     if (!c1) continue;
-    if (const auto w = wave(t, sine)) return Eq1Match{i, *c1 * w->first, w->second};
+    if (const auto phase = wave_phase(t, sine)) return Eq1Match{i, *c1, *phase};
   }
   return std::nullopt;
 }

@@ -290,13 +290,12 @@ std::vector<StatsRow> parse_stats_csv(const std::string& text, const std::string
     auto number = [&](int c) {
       if (c < 0) return 0.0;
       const std::string& cell = cells[static_cast<std::size_t>(c)];
-      double v = 0.0;
-      const auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
-      if (ec != std::errc() || p != cell.data() + cell.size())
+      const std::optional<double> v = parse_number<double>(cell);
+      if (!v)
         throw InputError(located(source, line_no,
                                  "column \"" + header[static_cast<std::size_t>(c)] +
                                      "\" is not a number: \"" + cell + "\""));
-      return v;
+      return *v;
     };
     StatsRow r;
     r.stage = static_cast<int>(number(c_stage));

@@ -47,6 +47,21 @@ TEST(Report, Figure6ReproducesTheEvolutionFitnessOfEachBestRun) {
     EXPECT_THAT(line, HasSubstr("(its evolution map, "));
     EXPECT_EQ(between(line, ": fitness ", " (ok)"), between(line, "in evolution ", " over 1 trial"))
         << line;
+    // All digits: the caption's trial, run by `snakebot eval` with the run's settings, gives the
+    // best fitness summary.json recorded.
+    const std::string approach = between(line, "**", "**");
+    const std::string run = between(line, "**: " + approach + " ", ": fitness");
+    const std::string dir = out + "/" + approach + "/" + run;
+    const std::string terrain = between(line, "(its evolution map, ", " terrain");
+    const CommandResult eval = run_command(snakebot_command(
+        "eval " + dir + "/best.xml --scene corridor --map-seed 1 --json --config " + dir +
+        "/config.toml --trial-seed " + between(line, "trial seed ", " (") +
+        (terrain == "rough" ? " --rough" : "")));
+    ASSERT_EQ(eval.exit_code, 0) << line << "\n" << eval.output;
+    EXPECT_EQ(between(eval.output, "\"fitness_mean\": ", ","),
+              between(read_file(dir + "/summary.json"), "\"best_fitness\": ", ","))
+        << line << "\n"
+        << eval.output;
   }
   EXPECT_EQ(captions, 3) << md;
 
