@@ -11,7 +11,7 @@
 #include "common/dispatch.hpp"
 #include "common/mpi_env.hpp"
 #include "common/mpi_transport.hpp"
-#include "common/process_cpu.hpp"
+#include "common/process_usage.hpp"
 #include "worker/serve.hpp"
 
 using snakebot::process_cpu_seconds;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/genome.hpp"
+#include "common/process_usage.hpp"
 #include "common/trial_types.hpp"
 
 namespace snakebot {
@@ -39,6 +40,13 @@ struct StopWait {
 };
 using StopWaitListener = std::function<void(const StopWait&)>;
 
+// A worker rank's process use, as it last reported it (with its last reply).
+struct RankUsage {
+  int rank = 0;
+  ProcessUsage usage;
+  bool operator==(const RankUsage&) const = default;
+};
+
 class BatchEvaluator {
  public:
   virtual ~BatchEvaluator() = default;
@@ -55,6 +63,9 @@ class BatchEvaluator {
   // answers, and mpirun ends the job a second after it noticed). Evaluators that finish their one
   // running trial before they look at the stop request never wait, and ignore it.
   virtual void set_stop_wait_listener(StopWaitListener listener) { (void)listener; }
+  // The worker ranks' CPU time and peak memory, in rank order, of those that have replied (none
+  // for an evaluator that runs trials in this process: the caller's own use covers them).
+  virtual std::vector<RankUsage> worker_usage() const { return {}; }
 };
 
 }  // namespace snakebot

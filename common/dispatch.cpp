@@ -13,7 +13,9 @@
 namespace snakebot {
 
 Dispatcher::Dispatcher(Transport& transport, DispatchOptions options)
-    : transport_(transport), options_(options) {
+    : transport_(transport),
+      options_(options),
+      usage_(static_cast<std::size_t>(std::max(transport.size(), 0))) {
   if (transport_.rank() != 0)
     throw RuntimeFailure("the dispatcher runs on rank 0, not on rank " +
                          std::to_string(transport_.rank()));
@@ -22,6 +24,13 @@ Dispatcher::Dispatcher(Transport& transport, DispatchOptions options)
 
 Dispatcher::~Dispatcher() {
   shutdown();
+}
+
+std::vector<RankUsage> Dispatcher::worker_usage() const {
+  std::vector<RankUsage> out;
+  for (std::size_t rank = 1; rank < usage_.size(); ++rank)
+    if (usage_[rank]) out.push_back(RankUsage{static_cast<int>(rank), *usage_[rank]});
+  return out;
 }
 
 void Dispatcher::shutdown() {
@@ -122,6 +131,7 @@ DispatchResult Dispatcher::run(const std::vector<std::string>& requests) {
       throw RuntimeFailure(from + ": reply to job id " + std::to_string(e.id) +
                            " that was not sent to it");
     result.replies[slot->index] = std::move(e.payload);
+    if (e.sender_usage) usage_[static_cast<std::size_t>(m->source)] = e.sender_usage;
     slot.reset();
     --running;
     ++done;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,9 @@ class Dispatcher {
   void shutdown();
   // Told when run() waits for running jobs after a stop request (BatchEvaluator's listener).
   void set_stop_wait_listener(StopWaitListener listener) { stop_wait_ = std::move(listener); }
+  // What each worker rank reported with its last reply, in rank order (ranks not heard from
+  // yet are left out).
+  std::vector<RankUsage> worker_usage() const;
 
  private:
   Transport& transport_;
@@ -51,6 +55,7 @@ class Dispatcher {
   std::uint64_t next_id_ = 0;  // job ids are unique over the dispatcher's life
   bool shut_down_ = false;
   StopWaitListener stop_wait_;
+  std::vector<std::optional<ProcessUsage>> usage_;  // by rank; [0] unused
 };
 
 // Trials on the worker ranks of `transport` (each worker serving them with worker/
@@ -65,6 +70,7 @@ class DispatchEvaluator final : public BatchEvaluator {
   void set_stop_wait_listener(StopWaitListener listener) override {
     dispatcher_.set_stop_wait_listener(std::move(listener));
   }
+  std::vector<RankUsage> worker_usage() const override { return dispatcher_.worker_usage(); }
   // Sends Stop to every worker (also done on destruction).
   void shutdown() { dispatcher_.shutdown(); }
 

@@ -268,6 +268,29 @@ class SummaryFields {
     }
     return out;
   }
+  std::optional<double> optional_number(const std::string& key) {
+    if (!has(key)) return std::nullopt;
+    const Json* v = use(key);
+    if (!v->is_number() || v->get<double>() < 0) fail(key, "a number, 0 or more");
+    return v->get<double>();
+  }
+  // A list of numbers (0 or more) or nulls; empty when absent.
+  std::vector<std::optional<double>> optional_number_list(const std::string& key) {
+    if (!has(key)) return {};
+    const Json* v = use(key);
+    const std::string what = "a list of numbers (0 or more) or nulls";
+    if (!v->is_array()) fail(key, what);
+    std::vector<std::optional<double>> out;
+    for (const Json& e : *v) {
+      if (e.is_null()) {
+        out.emplace_back();
+        continue;
+      }
+      if (!e.is_number() || e.get<double>() < 0) fail(key, what);
+      out.emplace_back(e.get<double>());
+    }
+    return out;
+  }
   // Every key was read: an unknown one is an error, not a silent loss.
   void finish() const {
     for (auto it = j_.begin(); it != j_.end(); ++it)
@@ -341,6 +364,16 @@ std::string format_summary(const RunSummary& s) {
     j["best_map_seed"] = b->scene.map_seed;
     j["best_trial_seeds"] = b->trial_seeds;
   }
+  if (s.master_peak_rss_mib) j["master_peak_rss_mib"] = *s.master_peak_rss_mib;
+  const auto list = [&](const char* key, const std::vector<std::optional<double>>& v) {
+    if (v.empty()) return;
+    Json a = Json::array();
+    for (const auto& x : v)
+      a.push_back(x ? Json(*x) : Json(nullptr));
+    j[key] = std::move(a);
+  };
+  list("worker_peak_rss_mib", s.worker_peak_rss_mib);
+  list("worker_cpu_seconds", s.worker_cpu_seconds);
   std::string text = "{\n";
   for (auto it = j.begin(); it != j.end(); ++it)
     text += (it == j.begin() ? "  " : ",\n  ") + Json(it.key()).dump() + ": " + one_line(*it);
@@ -397,6 +430,14 @@ RunSummary parse_summary(const std::string& text, const std::string& source) {
     b.trial_seeds = f.unsigned_list("best_trial_seeds");
     s.best_trials = std::move(b);
   }
+  s.master_peak_rss_mib = f.optional_number("master_peak_rss_mib");
+  s.worker_peak_rss_mib = f.optional_number_list("worker_peak_rss_mib");
+  s.worker_cpu_seconds = f.optional_number_list("worker_cpu_seconds");
+  if (s.worker_peak_rss_mib.size() != s.worker_cpu_seconds.size())
+    throw InputError(source + ": keys \"worker_peak_rss_mib\" and \"worker_cpu_seconds\" must " +
+                     "list the same worker ranks, not " +
+                     std::to_string(s.worker_peak_rss_mib.size()) + " and " +
+                     std::to_string(s.worker_cpu_seconds.size()) + " values");
   f.finish();
   return s;
 }

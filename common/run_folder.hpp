@@ -129,6 +129,12 @@ struct RunSummary {
   std::optional<std::uint64_t> pool_size;     // gp.pool_size of a two-stage approach (0: canonical)
   std::optional<std::uint64_t> pool_genomes;  // distinct genomes in the pool
   std::optional<BestTrials> best_trials;      // of the genome in best.xml, once there is one
+  // This session's processes, to size jobs: the master's peak memory, and each worker rank's
+  // (index 0 = rank 1) peak memory and CPU time as of its last reply, nothing for a rank not
+  // heard from (both lists empty when the trials ran in the master's process).
+  std::optional<double> master_peak_rss_mib;
+  std::vector<std::optional<double>> worker_peak_rss_mib;
+  std::vector<std::optional<double>> worker_cpu_seconds;
   bool operator==(const RunSummary&) const = default;
 };
 

@@ -2,12 +2,13 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
 #include "common/errors.hpp"
 #include "common/genome_xml.hpp"
-#include "common/process_cpu.hpp"
+#include "common/process_usage.hpp"
 #include "common/run_folder.hpp"
 #include "common/sample_summary.hpp"
 #include "common/stop_signal.hpp"
@@ -93,6 +94,9 @@ class Engine {
     if (on_disk) {
       r.ranks = on_disk->ranks;
       r.master_cpu_seconds = on_disk->master_cpu_seconds;
+      r.master_peak_rss_mib = on_disk->master_peak_rss_mib;
+      r.worker_peak_rss_mib = on_disk->worker_peak_rss_mib;
+      r.worker_cpu_seconds = on_disk->worker_cpu_seconds;
     }
     write_stats(dir_, stats_);
     write_summary(dir_, r);
@@ -303,15 +307,37 @@ class Engine {
   }
 
   RunSummary summary(RunStatus status) const {
-    return run_summary(config_, s_, status, evaluator_.ranks(),
-                       process_cpu_seconds() - session_cpu_start_, total_incidents(stats_));
+    return run_summary(config_, s_, status, session_usage(), total_incidents(stats_));
   }
 
-  void log_cpu() {
+  SessionUsage session_usage() const {
+    const ProcessUsage self = process_usage();
+    return SessionUsage{evaluator_.ranks(), self.cpu_seconds - session_cpu_start_,
+                        self.peak_rss_mib, evaluator_.worker_usage()};
+  }
+
+  void log_usage() {
     const double wall = std::chrono::duration<double>(Clock::now() - session_start_).count();
-    const double cpu = process_cpu_seconds() - session_cpu_start_;
-    log_->info("this session: {:.1f} s wall, master process {:.1f} s CPU ({:.1f}% of a core)", wall,
-               cpu, wall > 0 ? 100.0 * cpu / wall : 0.0);
+    const SessionUsage u = session_usage();
+    const double cpu = u.master_cpu_seconds;
+    log_->info(
+        "this session: {:.1f} s wall, master process {:.1f} s CPU ({:.1f}% of a core), peak "
+        "memory {:.1f} MiB",
+        wall, cpu, wall > 0 ? 100.0 * cpu / wall : 0.0, u.master_peak_rss_mib);
+    if (u.workers.empty()) return;
+    const auto [rss_lo, rss_hi] = std::minmax_element(
+        u.workers.begin(), u.workers.end(), [](const RankUsage& a, const RankUsage& b) {
+          return a.usage.peak_rss_mib < b.usage.peak_rss_mib;
+        });
+    const auto [cpu_lo, cpu_hi] = std::minmax_element(
+        u.workers.begin(), u.workers.end(), [](const RankUsage& a, const RankUsage& b) {
+          return a.usage.cpu_seconds < b.usage.cpu_seconds;
+        });
+    log_->info(
+        "worker ranks ({} of {} reported): peak memory {:.1f}-{:.1f} MiB, CPU {:.1f}-{:.1f} s "
+        "(summary.json lists each rank)",
+        u.workers.size(), u.ranks - 1, rss_lo->usage.peak_rss_mib, rss_hi->usage.peak_rss_mib,
+        cpu_lo->usage.cpu_seconds, cpu_hi->usage.cpu_seconds);
   }
 
   EvolveOutcome finish() {
@@ -322,7 +348,7 @@ class Engine {
     log_->info(
         "finished: best fitness {:.2f} at stage {} generation {}; {} evaluations, {} simulations",
         s_.best_fitness, stage_number(s_.stage), s_.generation, s_.evaluations, s_.simulations);
-    log_cpu();
+    log_usage();
     log_->info("results in {} (best.xml, best.txt, hall_of_fame.xml, stats.csv, summary.json)",
                dir_);
     return EvolveOutcome::Finished;
@@ -334,8 +360,7 @@ class Engine {
   RunSummary stop_summary() const {
     RunSummary r = checkpointed_ ? *checkpointed_ : summary(RunStatus::Stopped);
     r.status = RunStatus::Stopped;
-    r.ranks = evaluator_.ranks();
-    r.master_cpu_seconds = round_to_milliseconds(process_cpu_seconds() - session_cpu_start_);
+    set_session_usage(r, session_usage());
     return r;
   }
 
@@ -389,7 +414,7 @@ class Engine {
     else
       log_->info("stopped {} before the first generation was complete", stop_cause());
     log_->info("{}", resume_hint());
-    log_cpu();
+    log_usage();
     return EvolveOutcome::Stopped;
   }
 

@@ -67,9 +67,23 @@ bool record_hall_of_fame(const std::string& dir, const RunConfig& config, Checkp
   return true;
 }
 
+void set_session_usage(RunSummary& r, const SessionUsage& u) {
+  r.ranks = u.ranks;
+  r.master_cpu_seconds = round_to_milliseconds(u.master_cpu_seconds);
+  r.master_peak_rss_mib = u.master_peak_rss_mib;
+  const std::size_t workers = static_cast<std::size_t>(std::max(u.ranks - 1, 0));
+  r.worker_peak_rss_mib.assign(workers, std::nullopt);
+  r.worker_cpu_seconds.assign(workers, std::nullopt);
+  for (const RankUsage& w : u.workers) {
+    if (w.rank < 1 || static_cast<std::size_t>(w.rank) > workers) continue;
+    const auto at = static_cast<std::size_t>(w.rank - 1);
+    r.worker_peak_rss_mib[at] = w.usage.peak_rss_mib;
+    r.worker_cpu_seconds[at] = round_to_milliseconds(w.usage.cpu_seconds);
+  }
+}
+
 RunSummary run_summary(const RunConfig& config, const CheckpointState& s, RunStatus status,
-                       int ranks, double master_cpu_seconds,
-                       const std::optional<Incidents>& incidents) {
+                       const SessionUsage& usage, const std::optional<Incidents>& incidents) {
   RunSummary r;
   r.status = status;
   r.approach = std::string(approach_name(config.approach));
@@ -81,8 +95,7 @@ RunSummary run_summary(const RunConfig& config, const CheckpointState& s, RunSta
   r.simulations = s.simulations;
   r.wall_seconds = round_to_milliseconds(s.wall_seconds);
   r.reached_target = s.stage == Stage::Sensing && s.best_fitness >= config.target_fitness;
-  r.master_cpu_seconds = round_to_milliseconds(master_cpu_seconds);
-  r.ranks = ranks;
+  set_session_usage(r, usage);
   // The stats rows (kept in the checkpoint) hold every generation's: the totals survive resume.
   set_incidents(r, incidents);
   r.pool_size = config.approach == Approach::Canonical ? 0 : config.gp.pool_size;

@@ -8,9 +8,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <spdlog/logger.h>
 
+#include "common/batch_evaluator.hpp"
 #include "common/checkpoint.hpp"
 #include "common/run_folder.hpp"
 #include "common/sample_summary.hpp"
@@ -40,12 +42,24 @@ HallOfFame new_hall_of_fame(const RunConfig& config);
 // the hall changed. True if it did.
 bool record_hall_of_fame(const std::string& dir, const RunConfig& config, CheckpointState& s);
 
-// summary.json's content for the run of `config` in state `s`: `status`, `ranks` processes,
-// `master_cpu_seconds` of this session, and `incidents` summed over the run's stats rows (none
-// when a row lacks them: a run of an older snakebot).
+// This session's processes: the master's CPU time since the session began (s) and its peak
+// memory (MiB), and the worker ranks' use as they last reported it.
+struct SessionUsage {
+  int ranks = 1;  // the master included
+  double master_cpu_seconds = 0;
+  double master_peak_rss_mib = 0;
+  std::vector<RankUsage> workers;
+};
+
+// Puts `u` into summary.json's content: ranks, the master's figures, one entry per worker rank
+// (nothing for a rank that has not replied).
+void set_session_usage(RunSummary& r, const SessionUsage& u);
+
+// summary.json's content for the run of `config` in state `s`: `status`, this session's `usage`,
+// and `incidents` summed over the run's stats rows (none when a row lacks them: a run of an older
+// snakebot).
 RunSummary run_summary(const RunConfig& config, const CheckpointState& s, RunStatus status,
-                       int ranks, double master_cpu_seconds,
-                       const std::optional<Incidents>& incidents);
+                       const SessionUsage& usage, const std::optional<Incidents>& incidents);
 
 // "1h02m" or "3m07s"; "?" for a negative or non-finite time in s.
 std::string duration_text(double seconds);

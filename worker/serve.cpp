@@ -4,6 +4,7 @@
 
 #include "common/envelope.hpp"
 #include "common/errors.hpp"
+#include "common/process_usage.hpp"
 
 namespace snakebot {
 
@@ -24,7 +25,7 @@ ServeOutcome serve_jobs(Transport& transport, const RequestHandler& handler) {
       // and names this rank.
       reply = std::string("error: ") + ex.what();
     }
-    if (!transport.send(0, static_cast<int>(MessageTag::Reply), seal(id, reply)))
+    if (!transport.send(0, static_cast<int>(MessageTag::Reply), seal(id, reply, process_usage())))
       return ServeOutcome::LostMaster;
   }
 }

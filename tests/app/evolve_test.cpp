@@ -185,6 +185,33 @@ void wait_for_ranks_to_end(const std::string& marker, int ranks) {
   EXPECT_FALSE(any_left()) << "ranks of " << marker << " still running after 60 s";
 }
 
+// summary.json and the log give the memory and CPU time of every process, to size jobs: the
+// master's alone when it runs the trials itself, each worker rank's under mpirun.
+TEST(Evolve, TheSummaryGivesEveryRanksPeakMemoryAndCpuTime) {
+  const std::optional<RunSummary> one = read_summary(reference_run());
+  ASSERT_TRUE(one.has_value());
+  ASSERT_TRUE(one->master_peak_rss_mib.has_value());
+  EXPECT_GT(*one->master_peak_rss_mib, 1.0);
+  EXPECT_LT(*one->master_peak_rss_mib, 1000.0);
+  EXPECT_TRUE(one->worker_peak_rss_mib.empty());
+  const std::string dir = scratch_dir("usage") + "/run";
+  const CommandResult r = run_command(snakebot_command(evolve(dir), 3));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("worker ranks (2 of 2 reported): peak memory "));
+  const std::optional<RunSummary> three = read_summary(dir);
+  ASSERT_TRUE(three.has_value());
+  ASSERT_EQ(three->worker_peak_rss_mib.size(), 2u);
+  ASSERT_EQ(three->worker_cpu_seconds.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    ASSERT_TRUE(three->worker_peak_rss_mib[k].has_value()) << "rank " << k + 1;
+    EXPECT_GT(*three->worker_peak_rss_mib[k], 1.0);
+    EXPECT_LT(*three->worker_peak_rss_mib[k], 1000.0);
+    ASSERT_TRUE(three->worker_cpu_seconds[k].has_value());
+    // Each worker ran some of the trials (a few ms of CPU each at least).
+    EXPECT_GT(*three->worker_cpu_seconds[k], 0.01);
+  }
+}
+
 // With fresh trial seeds and maps every generation and the pool stop, a run killed on 3 ranks
 // and resumed on 2 is the uninterrupted single-rank run.
 TEST(Evolve, GenerationPoliciesResumeIdenticallyOnAnyRankCount) {
@@ -201,10 +228,8 @@ TEST(Evolve, GenerationPoliciesResumeIdenticallyOnAnyRankCount) {
   const CommandResult r = run_command(snakebot_command("evolve --resume " + dir, 2));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_same_run(base + "/whole", dir);
-  const std::string summary = slurp(dir + "/summary.json");
-  EXPECT_EQ(summary.substr(summary.find("\"pool_size\"")),
-            slurp(base + "/whole/summary.json")
-                .substr(slurp(base + "/whole/summary.json").find("\"pool_size\"")));
+  EXPECT_EQ(format_summary(testing::summary_without_processes(dir)),
+            format_summary(testing::summary_without_processes(base + "/whole")));
   // The policies are part of the evolution: resuming with another one is refused.
   const CommandResult other =
       run_command(snakebot_command("evolve --resume " + dir + " --set fitness.map=run"));

@@ -110,6 +110,28 @@ TEST(Dispatcher, FewerJobsThanWorkersPrimeOnlyAsManyAndAnEmptyBatchSendsNothing)
     EXPECT_EQ(net.sent(rank, static_cast<int>(MessageTag::Stop)), 1) << rank;
 }
 
+// Each reply's usage (serve_jobs sends the worker's) is kept per rank, the latest winning; a
+// rank that never replied is left out, and a reply without usage leaves the last one.
+TEST(Dispatcher, KeepsWhatEachWorkerLastReportedOfItsUsage) {
+  MemoryNetwork net(4);
+  Dispatcher d(net.endpoint(0), DispatchOptions{100, 60});
+  auto batch = std::async(std::launch::async, [&] { return d.run(numbers(1, 4)); });
+  const Envelope a = job_at(net.endpoint(1));
+  const Envelope b = job_at(net.endpoint(2));
+  const Envelope c = job_at(net.endpoint(3));
+  ASSERT_TRUE(net.endpoint(1).send(0, static_cast<int>(MessageTag::Reply),
+                                   seal(a.id, square(a), ProcessUsage{1.5, 20.25})));
+  const Envelope e = job_at(net.endpoint(1));
+  ASSERT_TRUE(net.endpoint(1).send(0, static_cast<int>(MessageTag::Reply),
+                                   seal(e.id, square(e), ProcessUsage{2.5, 21.0})));
+  ASSERT_TRUE(net.endpoint(3).send(0, static_cast<int>(MessageTag::Reply),
+                                   seal(c.id, square(c), ProcessUsage{0.5, 19.0})));
+  reply(net.endpoint(2), b, square(b));
+  EXPECT_EQ(batch.get().replies, (std::vector<std::string>{"1", "4", "9", "16"}));
+  EXPECT_EQ(d.worker_usage(),
+            (std::vector<RankUsage>{{1, ProcessUsage{2.5, 21.0}}, {3, ProcessUsage{0.5, 19.0}}}));
+}
+
 TEST(Dispatcher, ASilentWorkerIsARuntimeFailureNamingItsRank) {
   MemoryNetwork net(3);
   Dispatcher d(net.endpoint(0), DispatchOptions{100, 0.5});

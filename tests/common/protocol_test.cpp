@@ -93,6 +93,22 @@ TEST(Envelope, RoundTripAndMalformed) {
   EXPECT_THAT(input_error_of([&] { open(std::vector<char>(bad.begin(), bad.end()), "rank 3"); }),
               HasSubstr("rank 3: malformed message: bad job id"));
   EXPECT_THROW(open(std::vector<char>{}, "m"), InputError);
+  EXPECT_FALSE(e.sender_usage);
+}
+
+TEST(Envelope, AReplyCarriesItsWorkersUsageBitIdentical) {
+  const ProcessUsage u{12.345678901234567, 19.12109375};
+  const std::string s = seal(7, "result\n", u);
+  const Envelope e = open(std::vector<char>(s.begin(), s.end()), "m");
+  EXPECT_EQ(e.id, 7u);
+  EXPECT_EQ(e.payload, "result\n");
+  ASSERT_TRUE(e.sender_usage);
+  EXPECT_EQ(*e.sender_usage, u);
+  for (const std::string bad : {"7 usage=1\nx", "7 usage=1,\nx", "7 usage=-1,2\nx",
+                                "7 usage=nan,2\nx", "7 use=1,2\nx", "7 \nx", " usage=1,2\nx"})
+    EXPECT_THAT(input_error_of([&] { open(std::vector<char>(bad.begin(), bad.end()), "rank 2"); }),
+                HasSubstr("rank 2: malformed message: bad "))
+        << bad;
 }
 
 }  // namespace

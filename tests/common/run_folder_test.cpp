@@ -53,6 +53,9 @@ RunSummary full_summary() {
                              31,
                              SceneSpec{SceneKind::Corridor, Terrain::Rough, UINT64_MAX - 1},
                              {18446744073709551615ull, 0, 3}};
+  s.master_peak_rss_mib = 23.08984375;
+  s.worker_peak_rss_mib = {19.5, std::nullopt, 1.0 / 3.0};
+  s.worker_cpu_seconds = {101.25, std::nullopt, 0.0};
   return s;
 }
 
@@ -81,7 +84,10 @@ TEST(Summary, KeepsTheLayoutOfEarlierSnakebots) {
   EXPECT_THAT(text, HasSubstr("\"best_fitness\": 0.30000000000000004,\n"));
   EXPECT_THAT(text, HasSubstr("\"escaped_trials\": 8,\n  \"crossover_give_ups\": 9,\n"));
   EXPECT_THAT(text, HasSubstr("\"pool_size\": 6,\n  \"pool_genomes\": 4,\n  \"best_stage\": 2,\n"));
-  EXPECT_THAT(text, HasSubstr("\"best_trial_seeds\": [18446744073709551615, 0, 3]\n}\n"));
+  EXPECT_THAT(text, HasSubstr("\"best_trial_seeds\": [18446744073709551615, 0, 3],\n"));
+  EXPECT_THAT(text, HasSubstr("\"master_peak_rss_mib\": 23.08984375,\n"
+                              "  \"worker_peak_rss_mib\": [19.5, null, 0.3333333333333333],\n"
+                              "  \"worker_cpu_seconds\": [101.25, null, 0.0]\n}\n"));
 }
 
 // The committed mid-scale results (with trial counts and the best genome's trials) and the
@@ -151,6 +157,17 @@ TEST(Summary, BadInputNamesTheFileTheLineAndTheKey) {
   for (const char* seeds : {"[]", "[1.5]", "[-1]", "[\"x\"]", "3"})
     EXPECT_THAT(error(with("best_trial_seeds", seeds)), HasSubstr("key \"best_trial_seeds\""))
         << seeds;
+  for (const char* bad : {"-1", "\"big\""})
+    EXPECT_THAT(error(with("master_peak_rss_mib", bad)),
+                HasSubstr("key \"master_peak_rss_mib\" must be a number, 0 or more"))
+        << bad;
+  for (const char* bad : {"3", "[-1, 2, 3]", "[\"x\", 2, 3]"})
+    EXPECT_THAT(error(with("worker_cpu_seconds", bad)),
+                HasSubstr("key \"worker_cpu_seconds\" must be a list of numbers (0 or more) or "
+                          "nulls"))
+        << bad;
+  EXPECT_THAT(error(with("worker_cpu_seconds", "[1, 2]")),
+              HasSubstr("must list the same worker ranks, not 3 and 2 values"));
   EXPECT_EQ(error("{\"status\": \"running\"}"),
             "summary.json: key \"approach\" must be an approach name (canonical, seeding, gt) (it "
             "is missing)");

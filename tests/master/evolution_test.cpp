@@ -355,11 +355,9 @@ TEST(EvolutionPolicies, ResumeIsBitIdenticalUnderEveryPolicy) {
         EXPECT_EQ(slurp(dir + "/best.xml"), slurp(ref + "/best.xml")) << label;
         EXPECT_EQ(slurp(dir + "/pool.xml"), slurp(ref + "/pool.xml")) << label;
         EXPECT_EQ(slurp(dir + "/hall_of_fame.xml"), slurp(ref + "/hall_of_fame.xml")) << label;
-        const auto best_part = [&](const std::string& d) {
-          const std::string s = slurp(d + "/summary.json");
-          return s.substr(s.find("\"pool_size\""));
-        };
-        EXPECT_EQ(best_part(dir), best_part(ref)) << label;
+        EXPECT_EQ(format_summary(testing::summary_without_processes(dir)),
+                  format_summary(testing::summary_without_processes(ref)))
+            << label;
         fs::remove_all(dir);
       }
       fs::remove_all(ref);

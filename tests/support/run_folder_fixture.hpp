@@ -63,4 +63,17 @@ inline std::string stats_without_wall(const std::filesystem::path& dir) {
   return format_stats_csv(rows);
 }
 
+// DIR/summary.json without what belongs to the session's processes (wall and CPU times, ranks,
+// memory): what two runs of the same config must agree on.
+inline RunSummary summary_without_processes(const std::filesystem::path& dir) {
+  RunSummary s = *read_summary(dir.string());
+  s.wall_seconds = 0;
+  s.master_cpu_seconds = 0;
+  s.ranks = 1;
+  s.master_peak_rss_mib.reset();
+  s.worker_peak_rss_mib.clear();
+  s.worker_cpu_seconds.clear();
+  return s;
+}
+
 }  // namespace snakebot::testing
