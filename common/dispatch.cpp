@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <deque>
 #include <optional>
 #include <sstream>
 
@@ -45,36 +46,75 @@ DispatchResult Dispatcher::run(const std::vector<std::string>& requests) {
   struct InFlight {
     std::size_t index;
     std::uint64_t id;
-    Clock::time_point sent;
+  };
+  // A worker's jobs in the order it got them (it answers them in that order); the first one
+  // runs since `started`: its sending, or the reply to the one before it.
+  struct Queue {
+    std::deque<InFlight> jobs;
+    Clock::time_point started;
   };
   const int size = transport_.size();
+  const std::size_t workers = static_cast<std::size_t>(size - 1);
   DispatchResult result;
   result.replies.assign(requests.size(), std::string());
-  std::vector<std::optional<InFlight>> busy(static_cast<std::size_t>(size));
+  std::vector<Queue> queues(static_cast<std::size_t>(size));
   std::size_t next = 0;
   std::size_t done = 0;
-  std::size_t running = 0;
+  std::size_t running = 0;  // jobs sent and not answered, queued ones included
+  bool cancelled = false;
 
   const auto send_next = [&](int rank) {
     const std::uint64_t id = next_id_++;
     if (!transport_.send(rank, static_cast<int>(MessageTag::Job), seal(id, requests[next])))
       throw RuntimeFailure("sending a job to worker rank " + std::to_string(rank) + " failed");
-    busy[static_cast<std::size_t>(rank)] = InFlight{next, id, Clock::now()};
+    Queue& q = queues[static_cast<std::size_t>(rank)];
+    if (q.jobs.empty()) q.started = Clock::now();
+    q.jobs.push_back(InFlight{next, id});
     ++next;
     ++running;
+  };
+  // Whether a worker that already has a job gets one more behind it.
+  const auto queue_ahead = [&] {
+    const std::size_t left = requests.size() - next;
+    switch (options_.job_ahead) {
+      case JobAhead::None:
+        return false;
+      case JobAhead::Always:
+        return left > 0;
+      case JobAhead::UntilTail:
+        return left >= workers;
+    }
+    return false;
+  };
+  // Tops `rank` up: a job if it has none, one more behind it when queue_ahead() says so.
+  const auto feed = [&](int rank) {
+    const Queue& q = queues[static_cast<std::size_t>(rank)];
+    if (stop_requested()) return;
+    if (q.jobs.empty() && next < requests.size()) send_next(rank);
+    if (q.jobs.size() == 1 && queue_ahead()) send_next(rank);
   };
   // A worker busy on one job for longer than the reply timeout has died or hangs.
   const auto check_deadlines = [&] {
     const auto now = Clock::now();
     for (int rank = 1; rank < size; ++rank) {
-      const auto& f = busy[static_cast<std::size_t>(rank)];
-      if (f && std::chrono::duration<double>(now - f->sent).count() > options_.reply_timeout_s) {
+      const Queue& q = queues[static_cast<std::size_t>(rank)];
+      if (!q.jobs.empty() &&
+          std::chrono::duration<double>(now - q.started).count() > options_.reply_timeout_s) {
         std::ostringstream os;
         os << "worker rank " << rank << " sent no reply for " << options_.reply_timeout_s
-           << " s (job " << f->index << "); it has died or hangs";
+           << " s (job " << q.jobs.front().index << "); it has died or hangs";
         throw RuntimeFailure(os.str());
       }
     }
+  };
+  // On a stop request, the jobs queued ahead are not started: a stop waits for about one job.
+  const auto cancel_queued = [&] {
+    if (cancelled || !stop_requested()) return;
+    cancelled = true;
+    for (int rank = 1; rank < size; ++rank)
+      if (queues[static_cast<std::size_t>(rank)].jobs.size() > 1 &&
+          !transport_.send(rank, static_cast<int>(MessageTag::Cancel), ""))
+        throw RuntimeFailure("sending a cancel to worker rank " + std::to_string(rank) + " failed");
   };
 
   // A stop request that waits for running jobs is reported when it starts to wait and once more
@@ -86,7 +126,7 @@ DispatchResult Dispatcher::run(const std::vector<std::string>& requests) {
     if (!stop_wait_) return;
     StopWait w{{}, waited};
     for (int rank = 1; rank < size; ++rank)
-      if (busy[static_cast<std::size_t>(rank)]) w.ranks.push_back(rank);
+      if (!queues[static_cast<std::size_t>(rank)].jobs.empty()) w.ranks.push_back(rank);
     stop_wait_(w);
   };
   const auto report_stop_wait = [&] {
@@ -103,8 +143,11 @@ DispatchResult Dispatcher::run(const std::vector<std::string>& requests) {
     }
   };
 
-  // Prime every worker with one job, then give the next job to whichever replies.
+  // Prime every worker with one job, then (job ahead) a second one each, so that the first jobs
+  // are spread over all workers before any worker gets two.
   for (int rank = 1; rank < size && next < requests.size(); ++rank)
+    send_next(rank);
+  for (int rank = 1; rank < size && !stop_requested() && queue_ahead(); ++rank)
     send_next(rank);
   // Wait for a reply in slices of 0.1 s at most (shorter than the timeout), so that a silent
   // worker is noticed within about one timeout and a stop request within 0.1 s, for its report:
@@ -115,6 +158,7 @@ DispatchResult Dispatcher::run(const std::vector<std::string>& requests) {
       result.outcome = BatchOutcome::Stopped;
       return result;
     }
+    cancel_queued();
     report_stop_wait();
     std::optional<Message> m = transport_.receive(slice_ms);
     if (!m) {
@@ -122,20 +166,30 @@ DispatchResult Dispatcher::run(const std::vector<std::string>& requests) {
       continue;
     }
     const std::string from = "message from rank " + std::to_string(m->source);
-    if (m->tag != static_cast<int>(MessageTag::Reply) || m->source <= 0 || m->source >= size)
+    const bool skipped = m->tag == static_cast<int>(MessageTag::Skipped) && cancelled;
+    if ((m->tag != static_cast<int>(MessageTag::Reply) && !skipped) || m->source <= 0 ||
+        m->source >= size)
       throw RuntimeFailure(from + ": unexpected tag " + std::to_string(m->tag));
-    auto& slot = busy[static_cast<std::size_t>(m->source)];
+    Queue& q = queues[static_cast<std::size_t>(m->source)];
     // A malformed envelope is an InputError naming the rank.
     Envelope e = open(m->bytes, from);
-    if (!slot || slot->id != e.id)
-      throw RuntimeFailure(from + ": reply to job id " + std::to_string(e.id) +
-                           " that was not sent to it");
-    result.replies[slot->index] = std::move(e.payload);
+    if (q.jobs.empty() || q.jobs.front().id != e.id) {
+      const bool later = std::any_of(q.jobs.begin(), q.jobs.end(),
+                                     [&](const InFlight& f) { return f.id == e.id; });
+      throw RuntimeFailure(
+          from + ": reply to job id " + std::to_string(e.id) +
+          (later ? " before job id " + std::to_string(q.jobs.front().id) + " sent to it earlier"
+                 : " that was not sent to it"));
+    }
     if (e.sender_usage) usage_[static_cast<std::size_t>(m->source)] = e.sender_usage;
-    slot.reset();
+    if (!skipped) {
+      result.replies[q.jobs.front().index] = std::move(e.payload);
+      ++done;
+    }
+    q.jobs.pop_front();
+    q.started = Clock::now();
     --running;
-    ++done;
-    if (next < requests.size() && !stop_requested()) send_next(m->source);
+    feed(m->source);
     // Other workers' replies may keep coming while one of them is silent.
     check_deadlines();
   }

@@ -1,8 +1,9 @@
 // Batches of jobs dispatched from rank 0 to worker ranks over a Transport: every worker is primed
-// with one job, then the next job goes to whichever worker replies first. Replies come back in
-// request order, whatever the order of arrival, so results never depend on the number of ranks
-// or on timing. Dispatcher moves bytes; DispatchEvaluator is the BatchEvaluator on top of it
-// (trial jobs encoded and results decoded by common/protocol.hpp).
+// with a job (and, with a job ahead, a second one queued behind it, so that it never waits for the
+// master between two jobs), then the next job goes to whichever worker replies first. Replies come
+// back in request order, matched by job id, whatever the order of arrival, so results never
+// depend on the number of ranks or on timing. Dispatcher moves bytes; DispatchEvaluator is the
+// BatchEvaluator on top of it (trial jobs encoded and results decoded by common/protocol.hpp).
 #pragma once
 
 #include <cstdint>
@@ -15,9 +16,20 @@
 
 namespace snakebot {
 
+// How many jobs a worker holds beyond the one it runs. A job ahead waits in the worker's inbox, so
+// the worker starts it as soon as it has replied, without a round trip to the master.
+enum class JobAhead : std::uint8_t {
+  None,       // one job at a time: the next is sent when the reply comes
+  Always,     // one job queued ahead on every worker until the batch runs out
+  UntilTail,  // one ahead while at least as many jobs are left to send as there are workers;
+              // the last ones go to workers that have nothing (none waits behind a long job)
+};
+
 struct DispatchOptions {
   int poll_interval_us = 1000;   // sleep between tests for a reply (µs); keeps the master < 5% CPU
-  double reply_timeout_s = 600;  // a worker silent this long on one job is taken for dead (s)
+  double reply_timeout_s = 600;  // a worker silent this long on one job is taken for dead (s),
+                                 // counted from when the job could start (the previous reply)
+  JobAhead job_ahead = JobAhead::UntilTail;
 };
 
 struct DispatchResult {
@@ -27,7 +39,7 @@ struct DispatchResult {
 
 // Rank 0's side: hands jobs to ranks 1..size-1 of `transport`. Throws RuntimeFailure naming the
 // rank when a worker sends no reply within reply_timeout_s, a send fails, or a message has a
-// wrong tag, source or job id.
+// wrong tag, source or job id (a worker answers its jobs in the order it got them).
 class Dispatcher {
  public:
   // RuntimeFailure unless `transport` is rank 0 of at least two ranks.
@@ -38,7 +50,8 @@ class Dispatcher {
   Dispatcher& operator=(const Dispatcher&) = delete;
 
   // Runs every request on the workers. Stops early, with outcome Stopped, once stop_requested()
-  // is true: no new job is sent, the ones running are waited for.
+  // is true: no new job is sent, the jobs queued ahead are cancelled (Cancel; the worker answers
+  // Skipped for those it has not started) and the running ones are waited for.
   DispatchResult run(const std::vector<std::string>& requests);
   int workers() const { return transport_.size() - 1; }
   // Sends Stop to every worker; idempotent.

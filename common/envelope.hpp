@@ -17,6 +17,9 @@ enum class MessageTag : int {
   Job = 1,    // master -> worker: a job to run
   Reply = 2,  // worker -> master: the job's reply
   Stop = 3,   // master -> worker: no more jobs, exit cleanly
+  // master -> worker on a stop request: do not start the jobs received and not started yet
+  Cancel = 4,
+  Skipped = 5,  // worker -> master: a job that was cancelled before it started (no payload)
 };
 
 struct Envelope {

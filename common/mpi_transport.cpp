@@ -7,6 +7,14 @@
 
 namespace snakebot {
 
+namespace {
+// Probes per poll before sleeping: Open MPI's first MPI_Iprobe after a while outside MPI can miss
+// a message already delivered to this rank (its progress pulls it in; the next probe matches it).
+// Measured with dispatch_bench on 1 worker: a job queued ahead waited 1.1-1.3 ms (a poll
+// interval) with one probe, 0.15 ms with two; four did no better.
+constexpr int kProbes = 2;
+}  // namespace
+
 MpiTransport::MpiTransport(int poll_interval_us) : poll_interval_us_(poll_interval_us) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
@@ -52,8 +60,9 @@ std::optional<Message> MpiTransport::receive(long timeout_ms) {
   while (true) {
     int flag = 0;
     MPI_Status status;
-    if (MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status) != MPI_SUCCESS)
-      return std::nullopt;
+    for (int probe = 0; probe < kProbes && flag == 0; ++probe)
+      if (MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &status) != MPI_SUCCESS)
+        return std::nullopt;
     complete_sends();
     if (flag != 0) {
       int count = 0;

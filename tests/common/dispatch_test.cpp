@@ -1,7 +1,7 @@
 // The dispatcher without mpirun: rank 0 of an in-memory network runs a batch in a thread while
 // the test plays the workers, step by step, so that the order of events is the test's. Priming,
 // "next job to the first worker that replies", replies in request order, the reply timeout, the
-// id, tag and send checks, and the stop request.
+// id, tag and send checks, and the stop request; then the same with a job ahead (JobAhead).
 #include "common/dispatch.hpp"
 
 #include <gmock/gmock.h>
@@ -57,7 +57,7 @@ std::string square(const Envelope& job) {
 
 TEST(Dispatcher, PrimesEveryWorkerThenGivesTheNextJobToTheFirstThatReplies) {
   MemoryNetwork net(3);
-  Dispatcher d(net.endpoint(0), DispatchOptions{100, 60});
+  Dispatcher d(net.endpoint(0), DispatchOptions{100, 60, JobAhead::None});
   EXPECT_EQ(d.workers(), 2);
   auto batch = std::async(std::launch::async, [&] { return d.run(numbers(0, 5)); });
   Transport& w1 = net.endpoint(1);
@@ -134,7 +134,7 @@ TEST(Dispatcher, KeepsWhatEachWorkerLastReportedOfItsUsage) {
 
 TEST(Dispatcher, ASilentWorkerIsARuntimeFailureNamingItsRank) {
   MemoryNetwork net(3);
-  Dispatcher d(net.endpoint(0), DispatchOptions{100, 0.5});
+  Dispatcher d(net.endpoint(0), DispatchOptions{100, 0.5, JobAhead::None});
   auto batch = std::async(std::launch::async, [&] { return d.run(numbers(0, 4)); });
   // Rank 2 keeps answering; rank 1 never does.
   job_at(net.endpoint(1));
@@ -277,6 +277,159 @@ TEST(Dispatcher, AStopThatWaitsNamesTheRanksStillOutAtOnceAndAgainLater) {
   EXPECT_THAT(told[0].ranks, ::testing::ElementsAre(1, 2));
   EXPECT_GE(told[1].waited_s, StopWait::kReport);
   EXPECT_THAT(told[1].ranks, ::testing::ElementsAre(2));
+}
+
+// A message of `tag` (no job) a worker endpoint received.
+void expect_message(Transport& worker, MessageTag tag) {
+  std::optional<Message> m = worker.receive(5000);
+  ASSERT_TRUE(m.has_value()) << "worker rank " << worker.rank() << ": nothing received";
+  EXPECT_EQ(m->tag, static_cast<int>(tag));
+}
+
+// UntilTail: two jobs per worker while at least as many jobs are left to send as there are
+// workers, then a job only to a worker that has none.
+TEST(DispatcherJobAhead, KeepsAJobQueuedOnEveryWorkerUntilTheTailThenFeedsOnlyIdleOnes) {
+  MemoryNetwork net(3);
+  Dispatcher d(net.endpoint(0), DispatchOptions{100, 60, JobAhead::UntilTail});
+  auto batch = std::async(std::launch::async, [&] { return d.run(numbers(0, 8)); });
+  Transport& w1 = net.endpoint(1);
+  Transport& w2 = net.endpoint(2);
+  // One job to each worker first, then a second one each.
+  const Envelope j0 = job_at(w1);
+  const Envelope j2 = job_at(w1);
+  const Envelope j1 = job_at(w2);
+  const Envelope j3 = job_at(w2);
+  EXPECT_EQ(j0.payload + j1.payload + j2.payload + j3.payload, "0123");
+  // Rank 2 answers; each reply while 4, 3 and 2 jobs are left brings it one more.
+  reply(w2, j1, square(j1));
+  const Envelope j4 = job_at(w2);
+  reply(w2, j3, square(j3));
+  const Envelope j5 = job_at(w2);
+  reply(w2, j4, square(j4));
+  const Envelope j6 = job_at(w2);
+  EXPECT_EQ(j4.payload + j5.payload + j6.payload, "456");
+  // One job left, two workers: rank 2, still running job 6, gets nothing more.
+  reply(w2, j5, square(j5));
+  EXPECT_FALSE(w2.receive(200).has_value()) << "job 7 was queued behind job 6";
+  // Job 7 goes to the first worker with nothing to do.
+  reply(w1, j0, square(j0));
+  reply(w1, j2, square(j2));
+  const Envelope j7 = job_at(w1);
+  EXPECT_EQ(j7.payload, "7");
+  reply(w1, j7, square(j7));
+  reply(w2, j6, square(j6));
+  const DispatchResult r = batch.get();
+  ASSERT_EQ(r.outcome, BatchOutcome::Complete);
+  EXPECT_EQ(r.replies, (std::vector<std::string>{"0", "1", "4", "9", "16", "25", "36", "49"}));
+  EXPECT_EQ(net.sent(1, static_cast<int>(MessageTag::Job)), 3);
+  EXPECT_EQ(net.sent(2, static_cast<int>(MessageTag::Job)), 5);
+}
+
+// Always: a job queued ahead until the batch runs out, the last ones included.
+TEST(DispatcherJobAhead, AlwaysQueuesTheLastJobsToo) {
+  MemoryNetwork net(3);
+  Dispatcher d(net.endpoint(0), DispatchOptions{100, 60, JobAhead::Always});
+  auto batch = std::async(std::launch::async, [&] { return d.run(numbers(0, 5)); });
+  Transport& w1 = net.endpoint(1);
+  Transport& w2 = net.endpoint(2);
+  const Envelope j0 = job_at(w1);
+  const Envelope j2 = job_at(w1);
+  const Envelope j1 = job_at(w2);
+  const Envelope j3 = job_at(w2);
+  reply(w2, j1, square(j1));
+  // One job left and rank 2 still has job 3: job 4 is queued behind it all the same.
+  const Envelope j4 = job_at(w2);
+  EXPECT_EQ(j4.payload, "4");
+  for (const Envelope* j : {&j3, &j4})
+    reply(w2, *j, square(*j));
+  for (const Envelope* j : {&j0, &j2})
+    reply(w1, *j, square(*j));
+  EXPECT_EQ(batch.get().replies, (std::vector<std::string>{"0", "1", "4", "9", "16"}));
+}
+
+// One worker gets both jobs at once; the second may run from the first reply on, so its reply
+// timeout counts from there: 0.6 s per job is within a 1 s timeout though the batch takes 1.2 s.
+TEST(DispatcherJobAhead, AQueuedJobsReplyTimeoutCountsFromThePreviousReply) {
+  MemoryNetwork net(2);
+  Dispatcher d(net.endpoint(0), DispatchOptions{100, 1.0, JobAhead::UntilTail});
+  auto batch = std::async(std::launch::async, [&] { return d.run(numbers(2, 3)); });
+  Transport& w = net.endpoint(1);
+  const Envelope a = job_at(w);
+  const Envelope b = job_at(w);
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  reply(w, a, square(a));
+  const Envelope c = job_at(w);
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  reply(w, b, square(b));
+  // Job 2 (the third) is never answered: the timeout names it.
+  try {
+    batch.get();
+    ADD_FAILURE() << "no failure";
+  } catch (const RuntimeFailure& e) {
+    EXPECT_THAT(e.what(), HasSubstr("worker rank 1 sent no reply for 1 s (job 2)"));
+  }
+  EXPECT_EQ(c.payload, "4");
+}
+
+TEST(DispatcherJobAhead, AReplyOutOfTheOrderOfSendingIsARuntimeFailure) {
+  MemoryNetwork net(2);
+  Dispatcher d(net.endpoint(0), DispatchOptions{100, 60, JobAhead::UntilTail});
+  auto batch = std::async(std::launch::async, [&] { return d.run(numbers(0, 2)); });
+  const Envelope a = job_at(net.endpoint(1));
+  const Envelope b = job_at(net.endpoint(1));
+  reply(net.endpoint(1), b, "1");
+  try {
+    batch.get();
+    ADD_FAILURE() << "no failure";
+  } catch (const RuntimeFailure& e) {
+    EXPECT_THAT(e.what(),
+                HasSubstr("message from rank 1: reply to job id " + std::to_string(b.id) +
+                          " before job id " + std::to_string(a.id) + " sent to it earlier"));
+  }
+}
+
+// A stop request cancels the jobs queued ahead (each worker answers Skipped for those it has not
+// started) and waits only for the running ones; a Skipped is refused when nothing was cancelled.
+TEST(DispatcherJobAhead, AStopCancelsTheQueuedJobsAndWaitsForTheRunningOnes) {
+  MemoryNetwork net(3);
+  Dispatcher d(net.endpoint(0), DispatchOptions{100, 60, JobAhead::UntilTail});
+  auto batch = std::async(std::launch::async, [&] { return d.run(numbers(0, 10)); });
+  std::vector<Envelope> running;
+  std::vector<Envelope> queued;
+  for (int rank : {1, 2}) {
+    running.push_back(job_at(net.endpoint(rank)));
+    queued.push_back(job_at(net.endpoint(rank)));
+  }
+  request_stop();
+  for (int rank : {1, 2}) {
+    expect_message(net.endpoint(rank), MessageTag::Cancel);
+    Transport& w = net.endpoint(rank);
+    const Envelope& j = running[static_cast<std::size_t>(rank - 1)];
+    reply(w, j, square(j));
+    ASSERT_TRUE(w.send(0, static_cast<int>(MessageTag::Skipped),
+                       seal(queued[static_cast<std::size_t>(rank - 1)].id, "")));
+  }
+  const DispatchResult r = batch.get();
+  clear_stop_request();
+  EXPECT_EQ(r.outcome, BatchOutcome::Stopped);
+  EXPECT_EQ(r.replies[0], "0");
+  EXPECT_EQ(r.replies[1], "1");
+  EXPECT_EQ(r.replies[2], "");
+  EXPECT_EQ(r.replies[3], "");
+  for (int rank : {1, 2}) {
+    EXPECT_EQ(net.sent(rank, static_cast<int>(MessageTag::Job)), 2) << rank;
+    EXPECT_EQ(net.sent(rank, static_cast<int>(MessageTag::Cancel)), 1) << rank;
+  }
+  // The next batch starts afresh; a Skipped nobody asked for is an unexpected tag.
+  auto next = std::async(std::launch::async, [&] { return d.run(numbers(0, 1)); });
+  const Envelope j = job_at(net.endpoint(1));
+  ASSERT_TRUE(net.endpoint(1).send(0, static_cast<int>(MessageTag::Skipped), seal(j.id, "")));
+  try {
+    next.get();
+    ADD_FAILURE() << "no failure";
+  } catch (const RuntimeFailure& e) {
+    EXPECT_THAT(e.what(), HasSubstr("message from rank 1: unexpected tag 5"));
+  }
 }
 
 TEST(DispatchEvaluator, EncodesJobsAndDecodesResultsInJobOrder) {

@@ -1,5 +1,6 @@
 // The worker loop over an in-memory transport: it answers jobs with the job's id, ignores other
-// tags, ends on Stop, and ends when the master is unreachable.
+// tags, skips the jobs not started on Cancel, ends on Stop, and ends when the master is
+// unreachable.
 #include "worker/serve.hpp"
 
 #include <gtest/gtest.h>
@@ -19,10 +20,10 @@ std::string echo(std::string_view r) {
   return "re:" + std::string(r);
 }
 
-Envelope reply_at(Transport& master) {
+Envelope reply_at(Transport& master, MessageTag tag = MessageTag::Reply) {
   std::optional<Message> m = master.receive(5000);
   if (!m) throw std::runtime_error("no reply");
-  EXPECT_EQ(m->tag, static_cast<int>(MessageTag::Reply));
+  EXPECT_EQ(m->tag, static_cast<int>(tag));
   EXPECT_EQ(m->source, 1);
   return open(m->bytes, "reply");
 }
@@ -45,6 +46,43 @@ TEST(ServeJobs, AnswersEachJobWithItsIdUntilStop) {
   const Envelope bad = reply_at(master);
   EXPECT_EQ(bad.id, 0u);
   EXPECT_NE(bad.payload.find("error: job message: malformed message"), std::string::npos);
+  master.send(1, static_cast<int>(MessageTag::Stop), "");
+  EXPECT_EQ(worker.get(), ServeOutcome::Stopped);
+}
+
+// Jobs sent while one runs wait in order; a Cancel then skips those received before it (answered
+// Skipped with their id and the worker's usage), not those sent after it.
+TEST(ServeJobs, ACancelSkipsTheJobsReceivedAndNotStarted) {
+  MemoryNetwork net(2);
+  std::promise<void> started;
+  std::promise<void> release;
+  std::shared_future<void> released = release.get_future().share();
+  auto worker = std::async(std::launch::async, [&] {
+    return serve_jobs(net.endpoint(1), [&](std::string_view r) {
+      if (r == "a") {
+        started.set_value();
+        released.wait();
+      }
+      return echo(r);
+    });
+  });
+  Transport& master = net.endpoint(0);
+  master.send(1, static_cast<int>(MessageTag::Job), seal(1, "a"));
+  // Job a runs (the worker's inbox is empty again) before b, the Cancel and c are sent.
+  ASSERT_EQ(started.get_future().wait_for(std::chrono::seconds(5)), std::future_status::ready);
+  master.send(1, static_cast<int>(MessageTag::Job), seal(2, "b"));
+  master.send(1, static_cast<int>(MessageTag::Cancel), "");
+  master.send(1, static_cast<int>(MessageTag::Job), seal(3, "c"));
+  release.set_value();
+  const Envelope a = reply_at(master);
+  const Envelope b = reply_at(master, MessageTag::Skipped);
+  const Envelope c = reply_at(master);
+  EXPECT_EQ(a.payload, "re:a");
+  EXPECT_EQ(b.id, 2u);
+  EXPECT_EQ(b.payload, "");
+  EXPECT_TRUE(b.sender_usage.has_value());
+  EXPECT_EQ(c.id, 3u);
+  EXPECT_EQ(c.payload, "re:c");
   master.send(1, static_cast<int>(MessageTag::Stop), "");
   EXPECT_EQ(worker.get(), ServeOutcome::Stopped);
 }
