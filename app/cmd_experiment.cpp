@@ -37,19 +37,10 @@ constexpr double kMeasuredSecondsPerEvaluation = 0.072;
 void print_estimate(const ExperimentDesign& e, double seconds) {
   std::printf("%-16s %5s %12s %14s\n", "arm", "runs", "evaluations", "core-hours");
   double total_evaluations = 0;
-  for (const ExperimentArm& arm : e.arms) {
-    double evaluations = 0;
-    int runs = 0;
-    for (const ExperimentTask& t : e.tasks) {
-      if (t.arm != arm.name) continue;
-      const RunConfig& c = t.config;
-      evaluations +=
-          static_cast<double>(c.gp.population_size) * static_cast<double>(run_generation_cap(c));
-      ++runs;
-    }
-    total_evaluations += evaluations;
-    std::printf("%-16s %5d %12.0f %14.2f\n", arm.name.c_str(), runs, evaluations,
-                evaluations * seconds / 3600.0);
+  for (const ArmCost& c : design_costs(e)) {
+    total_evaluations += c.evaluations;
+    std::printf("%-16s %5d %12.0f %14.2f\n", c.arm.c_str(), c.runs, c.evaluations,
+                c.evaluations * seconds / 3600.0);
   }
   std::printf("%-16s %5zu %12.0f %14.2f\n", "total", e.tasks.size(), total_evaluations,
               total_evaluations * seconds / 3600.0);

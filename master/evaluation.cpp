@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "common/genome_xml.hpp"
+#include "master/trial_order.hpp"
 
 namespace snakebot {
 
@@ -48,11 +49,25 @@ std::optional<GenerationScore> PopulationEvaluator::evaluate(const std::vector<G
       job_keys.push_back(k);
     }
   }
-  TrialBatch batch = evaluator_.evaluate(jobs);
+  // The longest predicted trials are dispatched first, so that the batch ends on short ones;
+  // results are put back in job order, so nothing below depends on the order of dispatch.
+  std::vector<double> cost;
+  cost.reserve(jobs.size());
+  for (const TrialJob& job : jobs)
+    cost.push_back(predicted_trial_cost_ms(*job.genome));
+  const std::vector<std::size_t> order = longest_first(cost);
+  std::vector<TrialJob> dispatched;
+  dispatched.reserve(jobs.size());
+  for (std::size_t k : order)
+    dispatched.push_back(jobs[k]);
+  TrialBatch batch = evaluator_.evaluate(dispatched);
   if (batch.outcome == BatchOutcome::Stopped) return std::nullopt;
+  std::vector<TrialResult> results(jobs.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    results[order[k]] = std::move(batch.results[k]);
   GenerationScore score;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
-    TrialResult& r = batch.results[j];
+    TrialResult& r = results[j];
     if (r.status == TrialStatus::Error) {
       if (score.errors++ < 3) score.error_messages.push_back(r.message);
       r.fitness = 0;

@@ -9,6 +9,7 @@
 #include "common/errors.hpp"
 #include "common/random.hpp"
 #include "common/run_folder.hpp"
+#include "master/stage_policy.hpp"
 
 namespace snakebot {
 
@@ -295,6 +296,21 @@ DesignMatch compare_designs(const std::string& recorded, const std::string& reco
         "design may only grow: more experiment.runs)");
   }
   return grown ? DesignMatch::Grown : DesignMatch::Same;
+}
+
+std::vector<ArmCost> design_costs(const ExperimentDesign& e) {
+  std::vector<ArmCost> out;
+  for (const ExperimentArm& arm : e.arms) {
+    ArmCost c{arm.name, 0, 0};
+    for (const ExperimentTask& t : e.tasks) {
+      if (t.arm != arm.name) continue;
+      c.evaluations += static_cast<double>(t.config.gp.population_size) *
+                       static_cast<double>(run_generation_cap(t.config));
+      ++c.runs;
+    }
+    out.push_back(c);
+  }
+  return out;
 }
 
 }  // namespace snakebot

@@ -40,6 +40,15 @@ struct ExperimentDesign {
       effective_text;  // the experiment file's effective form, run configs as absolute paths
 };
 
+// An arm's runs and fitness evaluations if every run goes to its generation caps
+// (population_size × run_generation_cap per run): an upper bound of what the design costs.
+struct ArmCost {
+  std::string arm;
+  int runs = 0;
+  double evaluations = 0;
+};
+std::vector<ArmCost> design_costs(const ExperimentDesign& e);
+
 // Reads an experiment file. The arms are either
 //   [experiment] arms = ["NAME", ...] with a table [arms.NAME] per arm: approach, config (a path
 //   relative to the experiment file) and an optional table `set` of overrides (dotted keys), or

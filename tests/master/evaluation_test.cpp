@@ -1,7 +1,8 @@
 // Scoring a generation through a BatchEvaluator stand-in: every trial simulated once, a result
 // known from an earlier generation or a copy reused and counted, the aggregate over the trials
 // (mean, median, minimum), errors and non-finite values scoring 0, and the cache kept in step
-// with the checkpoint's list.
+// with the checkpoint's list; the longest predicted trials dispatched first, their results put
+// back in job order.
 #include "master/evaluation.hpp"
 
 #include <gtest/gtest.h>
@@ -10,8 +11,10 @@
 #include <limits>
 #include <map>
 
+#include "common/genome_key.hpp"
 #include "common/genome_xml.hpp"
 #include "master/seeding.hpp"
+#include "master/trial_order.hpp"
 
 namespace snakebot {
 namespace {
@@ -26,6 +29,7 @@ class TableEvaluator final : public BatchEvaluator {
     TrialBatch out;
     for (const TrialJob& j : jobs) {
       ++simulated;
+      dispatched.push_back(*j.genome);
       const auto index = static_cast<double>(
           std::find(genomes_.begin(), genomes_.end(), *j.genome) - genomes_.begin());
       TrialResult r;
@@ -40,6 +44,7 @@ class TableEvaluator final : public BatchEvaluator {
 
   std::size_t batches = 0;
   std::size_t simulated = 0;
+  std::vector<Genome> dispatched;  // every job's genome, in the order the jobs came
   std::map<std::uint64_t, TrialResult> forced;
 
  private:
@@ -55,6 +60,36 @@ std::vector<Genome> genomes(std::size_t n) {
 GenerationTrials trials(std::vector<std::uint64_t> seeds, std::uint64_t map_seed = 1) {
   return GenerationTrials{SceneSpec{SceneKind::Corridor, Terrain::Smooth, map_seed},
                           std::move(seeds)};
+}
+
+TEST(PopulationEvaluator, DispatchesTheLongestPredictedFirstAndPutsResultsBackInJobOrder) {
+  const std::vector<Genome> g = genomes(12);
+  TableEvaluator table(g);
+  std::vector<CacheEntry> cache;
+  PopulationEvaluator eval(table, cache, FitnessAggregate::Mean);
+  const auto score = eval.evaluate(g, trials({3, 5}));
+  ASSERT_TRUE(score.has_value());
+  // Dispatched by predicted cost, largest first (the trees differ in size, so the order is not
+  // the population's).
+  ASSERT_EQ(table.dispatched.size(), 24u);
+  for (std::size_t k = 1; k < table.dispatched.size(); ++k)
+    EXPECT_GE(predicted_trial_cost_ms(table.dispatched[k - 1]),
+              predicted_trial_cost_ms(table.dispatched[k]))
+        << k;
+  std::vector<Genome> job_order;
+  for (const Genome& x : g)
+    job_order.insert(job_order.end(), {x, x});
+  EXPECT_NE(table.dispatched, job_order);
+  // Each genome gets its own results: mean of 10 i + 3 and 10 i + 5.
+  for (std::size_t i = 0; i < g.size(); ++i)
+    EXPECT_EQ(score->fitness[i], 10.0 * static_cast<double>(i) + 4.0) << i;
+  // The cache (the checkpoint's list) stays in population and seed order.
+  ASSERT_EQ(cache.size(), 24u);
+  for (std::size_t k = 0; k < cache.size(); ++k) {
+    EXPECT_EQ(cache[k].genome, genome_key(genome_to_xml(g[k / 2]))) << k;
+    EXPECT_EQ(cache[k].trial_seed, k % 2 == 0 ? 3u : 5u) << k;
+    EXPECT_EQ(cache[k].fitness, 10.0 * static_cast<double>(k / 2) + (k % 2 == 0 ? 3 : 5)) << k;
+  }
 }
 
 TEST(PopulationEvaluator, AGenomeSeenAgainOnTheSameTrialsIsNotSimulatedAgainAndIsCounted) {
