@@ -48,8 +48,15 @@
   // ---- Playback state ------------------------------------------------------------------------
   const SPEEDS = [0.25, 0.5, 1, 2, 4];
 
+  // When each phase of loading ended, ms from navigation: three.js parsed and run (this
+  // script starts), the data read, the WebGL context made, the scene built, its shaders
+  // compiled, the first frame drawn (docs/manual.md gives the figures; the page reports them in
+  // data-phase-ms).
+  const phases = { script: performance.now() };
+
   function start() {
     const data = readData();
+    phases.data = performance.now();
     const U = data.unit_m;
     const F = data.frames;
     const N = F.count;
@@ -114,6 +121,7 @@
     renderer.setSize(viewWidth(), viewHeight());
     renderer.setClearColor(0x20242a);
     view.appendChild(renderer.domElement);
+    phases.context = performance.now();
 
     const scene = new THREE.Scene();
     scene.add(new THREE.HemisphereLight(0xffffff, 0x404850, 0.75));
@@ -471,6 +479,12 @@
     overview();
     applyHash();
     if (follow) placeFollowCamera();
+    phases.scene = performance.now();
+    // Every shader program before the first frame: three.js otherwise compiles each one when its
+    // first object is drawn, and with software WebGL that made the first frame 3 times slower
+    // (docs/manual.md, "Load time").
+    renderer.compile(scene, camera);
+    phases.shaders = performance.now();
     let last = null;
     let first = true;
     function tick(now) {
@@ -490,9 +504,15 @@
       renderer.render(scene, camera);
       if (first) {
         first = false;
+        // The frame is drawn, not only queued (software WebGL draws when the queue is flushed).
+        renderer.getContext().finish();
+        phases.frame = performance.now();
         // Milliseconds from navigation to the first drawn frame (the load time docs/manual.md
         // gives; under a headless browser's virtual time it is virtual too).
-        body.dataset.firstFrameMs = String(Math.round(performance.now()));
+        body.dataset.firstFrameMs = String(Math.round(phases.frame));
+        body.dataset.phaseMs = Object.keys(phases).map(function (k) {
+          return k + '=' + Math.round(phases[k]);
+        }).join(',');
         body.dataset.snakeBox = snakeBox();
         body.dataset.viewSize = viewWidth() + ',' + viewHeight();
         if (body.dataset.replayStatus !== 'error') body.dataset.replayStatus = 'ready';

@@ -5,7 +5,8 @@
 
 Writes replay pages with `snakebot replay` and loads them in headless Chromium:
   - the page says it is ready (body data-replay-status="ready") and logged nothing to the console
-    (Chromium's log does not tell errors from other messages: any message fails);
+    (Chromium's log does not tell errors from other messages: any message fails), and reports its
+    load phases in order (data-phase-ms);
   - a sensing genome's page shows rays (its HUD counts them);
   - screenshots at #t=2 and #t=12 (camera fixed, panels hidden) are not blank, and differ where
     the snake was and where it went (the page reports the snake's box on the screen), while the
@@ -26,6 +27,7 @@ import zlib
 # keeps room for browser controls that --screenshot mode does not, so the view is fixed smaller.
 WINDOW = (1000, 800)
 WIDTH, HEIGHT = 960, 640
+PHASES = ["script", "data", "context", "scene", "shaders", "frame"]
 CHROMIUM_FLAGS = [
     "--headless", "--no-sandbox", "--no-first-run", "--disable-dev-shm-usage",
     # WebGL without a GPU: ANGLE on SwiftShader, Chromium's software renderer.
@@ -134,6 +136,12 @@ def check_page(profile, work, page, problems, label):
                             f"{attrs.get('data-replay-status')!r}, not 'ready'")
         if console:
             problems.append(f"{label} at t={t}: console messages: " + " | ".join(console[:3]))
+        # The load phases the page reports (docs/manual.md "Load time"), each after the last.
+        phases = [kv.split("=") for kv in attrs.get("data-phase-ms", "").split(",") if "=" in kv]
+        names = [k for k, _ in phases]
+        if names != PHASES or any(int(a[1]) > int(b[1]) for a, b in zip(phases, phases[1:])):
+            problems.append(f"{label} at t={t}: data-phase-ms is "
+                            f"{attrs.get('data-phase-ms')!r}, not the phases {PHASES} in order")
     if len(problems) > before:
         return
     (_, _, rows2), c2 = screenshot(profile, page, "t=2&" + fixed, os.path.join(work, "t2.png"))
