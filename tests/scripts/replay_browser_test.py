@@ -11,6 +11,7 @@ Writes replay pages with `snakebot replay` and loads them in headless Chromium:
   - screenshots at #t=2 and #t=12 (camera fixed, panels hidden) are not blank, and differ where
     the snake was and where it went (the page reports the snake's box on the screen), while the
     rest of the view stays the same;
+  - scripts/measure-replay-load.py measures the page and its floor page (one load each);
   - the checks catch a broken page: the same page with its viewer broken on purpose must fail them.
 Fails (exit 1) with one line per problem. Python 3, standard library only."""
 
@@ -209,6 +210,16 @@ def main():
         elif not cast or int(cast.group(1)) == 0:
             problems.append("sensing page at t=6: the HUD shows no ray cast: "
                             + (cast.group(0) if cast else "no sensor line"))
+
+        # scripts/measure-replay-load.py reads the page's phases and the floor page's, in real time.
+        measured = subprocess.run([sys.executable,
+                                   os.path.join(source, "scripts", "measure-replay-load.py"),
+                                   "--loads", "1", "--floor", page],
+                                  capture_output=True, text=True, timeout=300)
+        summaries = [line for line in measured.stdout.splitlines() if ": median ms script " in line]
+        if measured.returncode != 0 or len(summaries) != 2 or "shaders" not in summaries[0]:
+            problems.append("measure-replay-load.py: exit " + str(measured.returncode) + ": " +
+                            (measured.stdout + measured.stderr).strip()[-300:])
 
         # The checks must catch a broken viewer: here, one that cannot create its renderer.
         with open(page, encoding="utf-8") as f:
