@@ -88,7 +88,7 @@ std::optional<std::string> escape(const SnakeBody& body, const SceneLayout& layo
 
 }  // namespace
 
-TrialRunner::TrialRunner(const SimDef& def) : def_(def) {}
+TrialRunner::TrialRunner(const SimDef& def, StaticPass pass) : def_(def), pass_(pass) {}
 
 TrialResult TrialRunner::run(const Genome& genome, const TrialSpec& spec, TrajectoryRecorder* rec) {
   // A genome that cannot be evaluated is reported, not thrown: the worker must keep serving.
@@ -117,7 +117,7 @@ TrialResult TrialRunner::simulate(const Genome* genome, const TrialSpec& spec,
                                   TrajectoryRecorder* rec) {
   const PhysicsDef& p = def_.physics;
   const SceneLayout layout = make_scene_layout(def_, spec.scene);
-  SimWorld world(p);
+  SimWorld world(p, pass_);
   build_scene(world, def_.scene, layout);
 
   // The trial seed perturbs the stretched pose (if configured) and seeds ODE's generator.

@@ -13,12 +13,14 @@
 #include "common/sim_def.hpp"
 #include "common/trial_types.hpp"
 #include "worker/trajectory.hpp"
+#include "worker/world.hpp"
 
 namespace snakebot {
 
 class TrialRunner {
  public:
-  explicit TrialRunner(const SimDef& def);
+  // `pass` chooses how the snake meets the static scene; every choice gives the same results.
+  explicit TrialRunner(const SimDef& def, StaticPass pass = StaticPass::Grid);
 
   // Runs one trial. Never throws and never returns NaN: a blown-up simulation ends with status
   // Unstable and fitness 0, a sphere out of the corridor other than through its exit (see
@@ -37,6 +39,7 @@ class TrialRunner {
   TrialResult simulate(const Genome* genome, const TrialSpec& spec, TrajectoryRecorder* rec);
 
   SimDef def_;
+  StaticPass pass_;
 };
 
 // The value given to dRandSetSeed for a trial seed.

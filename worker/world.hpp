@@ -4,11 +4,15 @@
 
 #include <ode/ode.h>
 
+#include <cstdint>
 #include <deque>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "common/sim_def.hpp"
 #include "worker/ode_handles.hpp"
+#include "worker/static_grid.hpp"
 
 namespace snakebot {
 
@@ -22,9 +26,17 @@ struct GeomTag {
   double friction = 1.0;  // Coulomb coefficient of this surface
 };
 
+// How the snake is collided with the static scene. Every mode gives the same contacts in the same
+// order (bit-identical trajectories); the old ones stay for benchmarks and tests.
+enum class StaticPass : std::uint8_t {
+  Grid,      // StaticGrid: each sphere against the static geoms near it (the default)
+  OdeSpace,  // ODE's dSpaceCollide2 of the two simple spaces: each sphere against every geom
+  Checked,   // both, throwing std::logic_error if their pair sequences differ (tests)
+};
+
 class SimWorld {
  public:
-  explicit SimWorld(const PhysicsDef& physics);
+  explicit SimWorld(const PhysicsDef& physics, StaticPass pass = StaticPass::Grid);
   SimWorld(const SimWorld&) = delete;
   SimWorld& operator=(const SimWorld&) = delete;
 
@@ -37,12 +49,21 @@ class SimWorld {
   // A tag with a stable address for dGeomSetData, owned by the world.
   GeomTag* add_tag(const GeomTag& tag);
 
-  // One physics sub-step of `dt_s` seconds: contacts, dWorldQuickStep, contacts removed.
+  // One physics sub-step of `dt_s` seconds: contacts, dWorldQuickStep, contacts removed. With
+  // StaticPass::Grid the static geoms must not move or change once the first step has run (the
+  // grid is rebuilt only when their number changes).
   void step(double dt_s);
+
+  // Under StaticPass::Checked: the sub-steps and the (sphere, static geom) pairs compared so far.
+  long checked_steps() const { return checked_steps_; }
+  long checked_pairs() const { return checked_pairs_; }
 
  private:
   static void near_callback(void* data, dGeomID a, dGeomID b);
+  static void record_callback(void* data, dGeomID a, dGeomID b);
   void collide_pair(dGeomID a, dGeomID b);
+  StaticGrid& grid();
+  void checked_static_pass();
 
   PhysicsDef physics_;
   // Declared first so that it is destroyed last, after the geoms and the contact group.
@@ -52,6 +73,10 @@ class SimWorld {
   JointGroupPtr contacts_;
   std::deque<GeomTag> tags_;
   std::vector<dContactGeom> contact_buffer_;
+  StaticPass pass_;
+  std::unique_ptr<StaticGrid> grid_;
+  std::vector<std::pair<dGeomID, dGeomID>> ode_pairs_, grid_pairs_;  // StaticPass::Checked
+  long checked_steps_ = 0, checked_pairs_ = 0;
 };
 
 }  // namespace snakebot
