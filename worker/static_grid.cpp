@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/errors.hpp"
+
 namespace snakebot {
 
 namespace {
@@ -47,9 +49,9 @@ void require_plain_geom(dGeomID g, const char* where) {
   const int c = dGeomGetClass(g);
   if (c != dSphereClass && c != dBoxClass && c != dCapsuleClass && c != dCylinderClass &&
       c != dPlaneClass && c != dRayClass)
-    throw std::logic_error(std::string("StaticGrid: ") + where + " holds a geom of ODE class " +
-                           std::to_string(c) +
-                           "; only spheres, boxes, capsules, cylinders, planes and rays");
+    throw RuntimeFailure(std::string("StaticGrid: ") + where + " holds a geom of ODE class " +
+                         std::to_string(c) +
+                         "; only spheres, boxes, capsules, cylinders, planes and rays");
 }
 
 }  // namespace
@@ -88,16 +90,16 @@ void StaticGrid::cell_range(double lo, double hi, double origin, double cell, in
 
 StaticGrid::StaticGrid(dSpaceID statics, double cell_m) {
   if (dSpaceGetClass(statics) != dSimpleSpaceClass)
-    throw std::logic_error("StaticGrid: the static space must be a simple space");
+    throw RuntimeFailure("StaticGrid: the static space must be a simple space");
   statics_ = statics;
-  if (!(cell_m > 0)) throw std::logic_error("StaticGrid: the cell size must be positive");
+  if (!(cell_m > 0)) throw RuntimeFailure("StaticGrid: the cell size must be positive");
   const int n = dSpaceGetNumGeoms(statics);
   geoms_.reserve(static_cast<std::size_t>(n));
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
   // dSpaceGetGeom walks the space's list in the order dxSimpleSpace::collide2 iterates it.
   for (int i = 0; i < n; ++i) {
     const dGeomID g = dSpaceGetGeom(statics, i);
-    if (dGeomIsSpace(g)) throw std::logic_error("StaticGrid: the static space holds a space");
+    if (dGeomIsSpace(g)) throw RuntimeFailure("StaticGrid: the static space holds a space");
     require_plain_geom(g, "the static space");
     geoms_.push_back(entry_of(g));
     const auto& b = geoms_.back().aabb;
@@ -148,13 +150,13 @@ StaticGrid::StaticGrid(dSpaceID statics, double cell_m) {
 void StaticGrid::collide(dSpaceID moving, void* data, dNearCallback* callback) {
   if (dSpaceGetClass(moving) != dSimpleSpaceClass || moving == statics_ ||
       dSpaceGetSublevel(moving) != dSpaceGetSublevel(statics_))
-    throw std::logic_error(
+    throw RuntimeFailure(
         "StaticGrid: the moving space must be another simple space of the static space's sublevel");
   const int n = dSpaceGetNumGeoms(moving);
   moving_.clear();
   for (int i = 0; i < n; ++i) {
     const dGeomID g = dSpaceGetGeom(moving, i);
-    if (dGeomIsSpace(g)) throw std::logic_error("StaticGrid: the moving space holds a space");
+    if (dGeomIsSpace(g)) throw RuntimeFailure("StaticGrid: the moving space holds a space");
     moving_.push_back(entry_of(g));
   }
   // dSpaceCollide2 of two spaces of one sublevel loops over the one with fewer geoms and calls

@@ -18,7 +18,7 @@ class StaticGrid {
   // Snapshots the geoms of the simple space `statics` (their order, bounding boxes, category and
   // collide bits, bodies, enabled flags) into a grid of `cell_m`-metre square cells. The geoms
   // must be boxes, planes, spheres, capsules or cylinders and must not move or change after this
-  // (rebuild the grid if they do); throws std::logic_error for another class or a nested space.
+  // (rebuild the grid if they do); throws RuntimeFailure for another class or a nested space.
   StaticGrid(dSpaceID statics, double cell_m);
 
   // What dSpaceCollide2(moving, statics, data, callback) does, with `moving` a simple space of

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/errors.hpp"
+
 namespace snakebot {
 
 SimWorld::SimWorld(const PhysicsDef& physics, StaticPass pass)
@@ -74,10 +76,10 @@ void SimWorld::checked_static_pass() {
     std::size_t i = 0;
     while (i < ode_pairs_.size() && i < grid_pairs_.size() && ode_pairs_[i] == grid_pairs_[i])
       ++i;
-    throw std::logic_error("StaticGrid differs from dSpaceCollide2 at sub-step " +
-                           std::to_string(checked_steps_) + ", pair " + std::to_string(i) +
-                           " (ODE " + std::to_string(ode_pairs_.size()) + " pairs, grid " +
-                           std::to_string(grid_pairs_.size()) + ")");
+    throw RuntimeFailure("StaticGrid differs from dSpaceCollide2 at sub-step " +
+                         std::to_string(checked_steps_) + ", pair " + std::to_string(i) + " (ODE " +
+                         std::to_string(ode_pairs_.size()) + " pairs, grid " +
+                         std::to_string(grid_pairs_.size()) + ")");
   }
   ++checked_steps_;
   checked_pairs_ += static_cast<long>(ode_pairs_.size());

@@ -31,7 +31,7 @@ struct GeomTag {
 enum class StaticPass : std::uint8_t {
   Grid,      // StaticGrid: each sphere against the static geoms near it (the default)
   OdeSpace,  // ODE's dSpaceCollide2 of the two simple spaces: each sphere against every geom
-  Checked,   // both, throwing std::logic_error if their pair sequences differ (tests)
+  Checked,   // both, throwing RuntimeFailure if their pair sequences differ (tests)
 };
 
 class SimWorld {

@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/errors.hpp"
 #include "ode_fixture.hpp"
 #include "test_genomes.hpp"
 #include "worker/body.hpp"
@@ -250,11 +251,11 @@ TEST_F(StaticGridTest, PlanesAloneNeedNoCells) {
 TEST_F(StaticGridTest, RefusesANestedSpaceOrAnotherSpaceKind) {
   SpacePtr statics(dSimpleSpaceCreate(nullptr));
   dSimpleSpaceCreate(statics.get());
-  EXPECT_THROW(StaticGrid(statics.get(), 0.1), std::logic_error);
+  EXPECT_THROW(StaticGrid(statics.get(), 0.1), RuntimeFailure);
   SpacePtr hash(dHashSpaceCreate(nullptr));
-  EXPECT_THROW(StaticGrid(hash.get(), 0.1), std::logic_error);
+  EXPECT_THROW(StaticGrid(hash.get(), 0.1), RuntimeFailure);
   SpacePtr plain(dSimpleSpaceCreate(nullptr));
-  EXPECT_THROW(StaticGrid(plain.get(), 0.0), std::logic_error);
+  EXPECT_THROW(StaticGrid(plain.get(), 0.0), RuntimeFailure);
 }
 
 }  // namespace
