@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench/bench_support.hpp"
 #include "common/dispatch.hpp"
 #include "common/mpi_env.hpp"
 #include "common/mpi_transport.hpp"
@@ -25,6 +26,8 @@
 #include "worker/serve.hpp"
 
 namespace {
+
+using snakebot::bench::median;
 
 using snakebot::JobAhead;
 using snakebot::process_cpu_seconds;
@@ -47,12 +50,6 @@ double run_delay_ns() {
   const int n = std::fscanf(f, "%lf %lf", &on_cpu, &delay);
   std::fclose(f);
   return n == 2 ? delay : 0;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <ctime>
 #include <vector>
 
+#include "bench/bench_support.hpp"
 #include "common/genome.hpp"
 #include "common/sim_def.hpp"
 #include "worker/ode_handles.hpp"
@@ -18,32 +19,8 @@
 namespace {
 
 using namespace snakebot;
-
-Node op(Symbol s) {
-  return {s, 0.0};
-}
-Node k(double v) {
-  return {Symbol::Constant, v};
-}
-
-// configs/genomes/sidewinder.xml.
-Genome sidewinder() {
-  Genome g;
-  g.horizontal.nodes = {op(Symbol::Mul),  k(0.5),          op(Symbol::Sin),
-                        op(Symbol::Add),  op(Symbol::Add), op(Symbol::SegmentId),
-                        op(Symbol::Time), k(0.0)};
-  g.vertical.nodes = {op(Symbol::Sub),       op(Symbol::Mul),  k(-0.2656),
-                      op(Symbol::Adf),       op(Symbol::Mul),  k(0.3238),
-                      op(Symbol::Cos),       op(Symbol::Add),  op(Symbol::Add),
-                      op(Symbol::SegmentId), op(Symbol::Time), k(0.0)};
-  return g;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using bench::median;
+using bench::sidewinder;
 
 // CPU ms of one trial, and its result.
 double cpu_ms(TrialRunner& runner, const Genome& g, const TrialSpec& spec, TrialResult& out) {

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_support.hpp"
 #include "common/genome.hpp"
 #include "common/sim_def.hpp"
 #include "worker/ode_handles.hpp"
@@ -20,39 +21,8 @@
 namespace {
 
 using namespace snakebot;
-
-Node op(Symbol s) {
-  return {s, 0.0};
-}
-Node k(double v) {
-  return {Symbol::Constant, v};
-}
-
-// configs/genomes/sidewinder.xml; with `lrf`, 0 x LRF is added to the horizontal tree: the same
-// trajectory bit for bit, plus the cost of casting the 15 rays every control step.
-Genome sidewinder(bool lrf) {
-  Genome g;
-  g.horizontal.nodes = {op(Symbol::Mul),  k(0.5),          op(Symbol::Sin),
-                        op(Symbol::Add),  op(Symbol::Add), op(Symbol::SegmentId),
-                        op(Symbol::Time), k(0.0)};
-  if (lrf) {
-    g.horizontal.nodes.insert(g.horizontal.nodes.begin(), op(Symbol::Add));
-    for (const Node& n : {op(Symbol::Mul), k(0.0), op(Symbol::Lrf)})
-      g.horizontal.nodes.push_back(n);
-    g.lrf.alleles = {128, 255, 0};  // perpendicular, 2 m, always active
-  }
-  g.vertical.nodes = {op(Symbol::Sub),       op(Symbol::Mul),  k(-0.2656),
-                      op(Symbol::Adf),       op(Symbol::Mul),  k(0.3238),
-                      op(Symbol::Cos),       op(Symbol::Add),  op(Symbol::Add),
-                      op(Symbol::SegmentId), op(Symbol::Time), k(0.0)};
-  return g;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using bench::median;
+using bench::sidewinder;
 
 // Wall and CPU time of one call, ms. CPU time is the honest cost on a shared, loaded machine.
 struct Times {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "bench/bench_support.hpp"
 #include "common/config_reader.hpp"
 #include "common/genome_xml.hpp"
 #include "ode_fixture.hpp"
@@ -39,6 +40,13 @@ TEST_F(TrialTest, TheShippedSidewinderIsTheTestsSidewinder) {
   EXPECT_EQ(g.vertical, testing::sidewinder().vertical);
   EXPECT_FALSE(g.horizontal.contains(Symbol::Lrf) || g.vertical.contains(Symbol::Lrf));
   EXPECT_FALSE(g.horizontal.contains(Symbol::Adf) || g.vertical.contains(Symbol::Adf));
+  // The benchmarks' copy too, and with its 0 x LRF term the same trajectory bit for bit.
+  EXPECT_EQ(g.horizontal, bench::sidewinder().horizontal);
+  EXPECT_EQ(g.vertical, bench::sidewinder().vertical);
+  TrialRunner runner(SimDef{});
+  const TrialSpec rough{SceneSpec{SceneKind::Corridor, Terrain::Rough, 1}, 3};
+  EXPECT_EQ(runner.run(bench::sidewinder(true), rough).pose_hash,
+            runner.run(bench::sidewinder(false), rough).pose_hash);
 }
 
 // The shipped gait, read from configs/genomes/sidewinder.xml: fitness >= 100 on the plain for
