@@ -1,0 +1,43 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome version="2">
+  <lrf orientation="89" range="10" threshold="211" />
+  <horizontal>
+    <div>
+      <sin>
+        <time />
+      </sin>
+      <sub>
+        <sin>
+          <const value="1.1085327293394138" />
+        </sin>
+        <div>
+          <sin>
+            <segment_id />
+          </sin>
+          <cos>
+            <const value="1.598750241797609" />
+          </cos>
+        </div>
+      </sub>
+    </div>
+  </horizontal>
+  <vertical>
+    <cos>
+      <sub>
+        <add>
+          <add>
+            <time />
+            <segment_id />
+          </add>
+          <cos>
+            <const value="0.9026762387436846" />
+          </cos>
+        </add>
+        <div>
+          <adf />
+          <lrf />
+        </div>
+      </sub>
+    </cos>
+  </vertical>
+</genome>

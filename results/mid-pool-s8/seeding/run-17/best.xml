@@ -1,0 +1,123 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<genome version="2">
+  <lrf orientation="89" range="10" threshold="112" />
+  <horizontal>
+    <div>
+      <sin>
+        <time />
+      </sin>
+      <sub>
+        <sin>
+          <div>
+            <sin>
+              <const value="0.6571425456583861" />
+            </sin>
+            <div>
+              <sin>
+                <time />
+              </sin>
+              <mul>
+                <segment_id />
+                <sin>
+                  <segment_id />
+                </sin>
+              </mul>
+            </div>
+          </div>
+        </sin>
+        <div>
+          <sin>
+            <segment_id />
+          </sin>
+          <cos>
+            <const value="1.598750241797609" />
+          </cos>
+        </div>
+      </sub>
+    </div>
+  </horizontal>
+  <vertical>
+    <cos>
+      <sub>
+        <add>
+          <add>
+            <time />
+            <segment_id />
+          </add>
+          <cos>
+            <const value="0.9026762387436846" />
+          </cos>
+        </add>
+        <cos>
+          <cos>
+            <sub>
+              <cos>
+                <sub>
+                  <add>
+                    <add>
+                      <cos>
+                        <sub>
+                          <add>
+                            <add>
+                              <time />
+                              <segment_id />
+                            </add>
+                            <cos>
+                              <const value="0.9026762387436846" />
+                            </cos>
+                          </add>
+                          <cos>
+                            <cos>
+                              <sub>
+                                <add>
+                                  <add>
+                                    <time />
+                                    <time />
+                                  </add>
+                                  <cos>
+                                    <const value="0.9026762387436846" />
+                                  </cos>
+                                </add>
+                                <cos>
+                                  <sin>
+                                    <pi />
+                                  </sin>
+                                </cos>
+                              </sub>
+                            </cos>
+                          </cos>
+                        </sub>
+                      </cos>
+                      <time />
+                    </add>
+                    <cos>
+                      <const value="0.9026762387436846" />
+                    </cos>
+                  </add>
+                  <cos>
+                    <const value="0.9026762387436846" />
+                  </cos>
+                </sub>
+              </cos>
+              <cos>
+                <cos>
+                  <sub>
+                    <add>
+                      <time />
+                      <segment_id />
+                    </add>
+                    <cos>
+                      <sin>
+                        <pi />
+                      </sin>
+                    </cos>
+                  </sub>
+                </cos>
+              </cos>
+            </sub>
+          </cos>
+        </cos>
+      </sub>
+    </cos>
+  </vertical>
+</genome>
