@@ -19,8 +19,4 @@ double process_cpu_seconds() {
   return process_usage().cpu_seconds;
 }
 
-double process_peak_rss_mib() {
-  return process_usage().peak_rss_mib;
-}
-
 }  // namespace snakebot

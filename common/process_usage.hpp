@@ -7,12 +7,9 @@ namespace snakebot {
 // User plus system CPU time of this process since it started, s (getrusage RUSAGE_SELF).
 double process_cpu_seconds();
 
-// The peak resident set size of this process since it started, MiB (getrusage's ru_maxrss).
-double process_peak_rss_mib();
-
 struct ProcessUsage {
   double cpu_seconds = 0;   // since the process started, s
-  double peak_rss_mib = 0;  // since the process started, MiB
+  double peak_rss_mib = 0;  // peak resident set size since the process started, MiB
   bool operator==(const ProcessUsage&) const = default;
 };
 
