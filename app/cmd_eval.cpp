@@ -85,8 +85,11 @@ std::string trial_json(const TrialResult& r, std::uint64_t seed) {
                 seed, r.fitness, r.progress_m, r.distance_m, r.peak_progress_m, r.peak_height_m,
                 r.sensor_activations, r.control_steps, r.simulated_s,
                 std::string(name(r.status)).c_str());
-  char hash[40];
-  std::snprintf(hash, sizeof hash, ", \"pose_hash\": \"%016" PRIx64 "\"}", r.pose_hash);
+  char exit[48] = "null";
+  if (r.exit_time_s) std::snprintf(exit, sizeof exit, "%.17g", *r.exit_time_s);
+  char hash[80];
+  std::snprintf(hash, sizeof hash, ", \"exit_time_s\": %s, \"pose_hash\": \"%016" PRIx64 "\"}",
+                exit, r.pose_hash);
   return buf + json_string(r.message) + hash;
 }
 
@@ -120,12 +123,15 @@ std::string scene_json(const SceneSpec& scene) {
 
 // One trial as a line of text.
 void print_trial_line(const TrialResult& r, std::uint64_t seed) {
+  char exit[64] = "";
+  if (r.exit_time_s)
+    std::snprintf(exit, sizeof exit, "  out of the corridor at %.2f s", *r.exit_time_s);
   std::printf("trial seed %" PRIu64
               ": fitness %.2f  progress %.3f m  distance %.3f m  peak progress %.3f m  "
-              "peak height %.3f m  sensor activations %d  status %s%s%s\n",
+              "peak height %.3f m  sensor activations %d  status %s%s%s%s\n",
               seed, r.fitness, r.progress_m, r.distance_m, r.peak_progress_m, r.peak_height_m,
               r.sensor_activations, std::string(name(r.status)).c_str(),
-              r.message.empty() ? "" : ": ", r.message.c_str());
+              r.message.empty() ? "" : ": ", r.message.c_str(), exit);
 }
 
 void print_json(const EvalOptions& o, const SceneSpec& scene, const std::vector<TrialResult>& rs,

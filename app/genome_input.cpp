@@ -15,7 +15,7 @@ GenomeFile read_genome_input(const std::string& path, const GenomeRules& rules) 
     f.kind = GenomeFileKind::HallOfFame;
     f.hall = read_hall_of_fame_file(path);
     for (const HallOfFameEntry& e : f.hall->entries)
-      f.records.push_back(GenomeRecord{e.genome, e.fitness, {}});
+      f.records.push_back(GenomeRecord{e.genome, e.fitness, {}, std::nullopt});
     return f;
   }
   GenomeDocument doc = genome_document_from_xml(text, path, rules);

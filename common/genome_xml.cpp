@@ -256,10 +256,12 @@ Genome converted_from_version1(const ReadContext& ctx, const pugi::xml_node& g, 
 GenomeRecord read_genome_element(const ReadContext& ctx, const pugi::xml_node& g, VersionRule rule,
                                  int inherited = kGenomeFormatVersion) {
   if (std::strcmp(g.name(), "genome") != 0) ctx.fail(g, "expected <genome>, found " + element(g));
-  check_attributes(ctx, g, {"version", "fitness", "label"});
+  check_attributes(ctx, g, {"version", "fitness", "label", "recorded_fitness"});
   const int version = check_version(ctx, g, rule, inherited);
   GenomeRecord r;
   if (const pugi::xml_attribute f = g.attribute("fitness")) r.fitness = read_real(ctx, g, f);
+  if (const pugi::xml_attribute f = g.attribute("recorded_fitness"))
+    r.recorded_fitness = read_real(ctx, g, f);
   r.label = g.attribute("label").value();
 
   // Exactly <lrf>, <horizontal>, <vertical>, in this order.
@@ -410,12 +412,15 @@ void append_genome(pugi::xml_node parent, const GenomeRecord& record) {
   const GenomeRules writable{Sensing::On, TreeLimits{INT_MAX, SIZE_MAX}};
   if (const auto problem = check_genome(record.genome, writable))
     throw std::invalid_argument("cannot write a genome whose " + *problem);
-  if (record.fitness && !std::isfinite(*record.fitness))
+  if ((record.fitness && !std::isfinite(*record.fitness)) ||
+      (record.recorded_fitness && !std::isfinite(*record.recorded_fitness)))
     throw std::invalid_argument("cannot write a non-finite fitness");
 
   pugi::xml_node g = parent.append_child("genome");
   g.append_attribute("version") = kGenomeFormatVersion;
   if (record.fitness) g.append_attribute("fitness") = format_double(*record.fitness).c_str();
+  if (record.recorded_fitness)
+    g.append_attribute("recorded_fitness") = format_double(*record.recorded_fitness).c_str();
   if (!record.label.empty()) g.append_attribute("label") = record.label.c_str();
   pugi::xml_node lrf = g.append_child("lrf");
   const LrfChromosome& c = record.genome.lrf;
@@ -427,7 +432,7 @@ void append_genome(pugi::xml_node parent, const GenomeRecord& record) {
 }
 
 void append_genome(pugi::xml_node parent, const Genome& genome) {
-  append_genome(parent, GenomeRecord{genome, std::nullopt, {}});
+  append_genome(parent, GenomeRecord{genome, std::nullopt, {}, std::nullopt});
 }
 
 std::string genome_to_xml(const Genome& genome) {
@@ -445,7 +450,7 @@ void append_genomes(pugi::xml_node parent, const std::vector<Genome>& genomes,
   pugi::xml_node pool = parent.append_child("genomes");
   pool.append_attribute("version") = kGenomeFormatVersion;
   for (std::size_t i = 0; i < genomes.size(); ++i) {
-    GenomeRecord r{genomes[i], std::nullopt, {}};
+    GenomeRecord r{genomes[i], std::nullopt, {}, std::nullopt};
     if (fitness) r.fitness = (*fitness)[i];
     append_genome(pool, r);
   }
@@ -541,6 +546,15 @@ void write_genome_file(const std::string& path, const Genome& genome) {
 void write_genomes_file(const std::string& path, const std::vector<Genome>& genomes,
                         const std::vector<double>* fitness) {
   write_file_atomically(path, genomes_to_xml(genomes, fitness));
+}
+
+void write_genome_records_file(const std::string& path, const std::vector<GenomeRecord>& records) {
+  pugi::xml_document doc;
+  pugi::xml_node pool = doc.append_child("genomes");
+  pool.append_attribute("version") = kGenomeFormatVersion;
+  for (const GenomeRecord& r : records)
+    append_genome(pool, r);
+  write_file_atomically(path, xml_document_to_text(doc));
 }
 
 }  // namespace snakebot

@@ -36,6 +36,9 @@ struct GenomeRecord {
   Genome genome;
   std::optional<double> fitness;  // attribute fitness (finite), if present
   std::string label;              // attribute label, "" if absent
+  // attribute recorded_fitness (finite), if present: a pool genome's fitness as its evolution
+  // scored it, where `fitness` is the re-run that ranked it into the pool
+  std::optional<double> recorded_fitness;
 };
 
 // A whole <genome version="2"> document.
@@ -74,6 +77,8 @@ GenomeDocument read_genome_document_file(const std::string& path, const GenomeRu
 void write_genome_file(const std::string& path, const Genome& genome);
 void write_genomes_file(const std::string& path, const std::vector<Genome>& genomes,
                         const std::vector<double>* fitness = nullptr);
+// A <genomes> document of whole records (fitness, recorded fitness and label where set).
+void write_genome_records_file(const std::string& path, const std::vector<GenomeRecord>& records);
 
 // Embedding in other XML documents (checkpoints): appends <genome version="2"> to `parent`.
 // Throws std::invalid_argument for a genome that XML cannot represent (incomplete tree, unknown

@@ -110,6 +110,7 @@ std::string encode_result(const TrialResult& r) {
   out += " activations=" + std::to_string(r.sensor_activations);
   out += " steps=" + std::to_string(r.control_steps);
   out += " simulated=" + format_double(r.simulated_s);
+  out += " exit=" + (r.exit_time_s ? format_double(*r.exit_time_s) : std::string("none"));
   out += " hash=" + std::to_string(r.pose_hash);
   out += '\n';
   out += r.message;
@@ -131,6 +132,7 @@ TrialResult decode_result(std::string_view payload, const std::string& source) {
   r.sensor_activations = number<int>(h, "activations", source);
   r.control_steps = number<int>(h, "steps", source);
   r.simulated_s = number<double>(h, "simulated", source);
+  if (field(h, "exit", source) != "none") r.exit_time_s = number<double>(h, "exit", source);
   r.pose_hash = number<std::uint64_t>(h, "hash", source);
   r.message = std::string(h.rest);
   return r;

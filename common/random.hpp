@@ -21,6 +21,7 @@ enum class StreamPurpose : std::uint64_t {
   RunMap = 8,                 // a run's rough-terrain map (fitness.map = "run")
   GenerationMap = 9,          // a generation's map (fitness.map = "generation")
   GenerationTrialSeeds = 10,  // a generation's trial seeds (fitness.trial_seeds = "generation")
+  PoolTrials = 11,            // the trials that re-run stage 1's pool candidates
   Test = 99,
 };
 

@@ -170,8 +170,15 @@ HallOfFame read_hall_of_fame_file(const std::filesystem::path& path);
 
 // Writes DIR/config.toml (the run's effective config, TOML text) atomically.
 void write_config_toml(const std::filesystem::path& dir, const std::string& text);
-// DIR/config.toml parsed; InputError "file:line: ..." when malformed or missing.
+// DIR/config.toml parsed (and completed as complete_legacy_config says); InputError
+// "file:line: ..." when malformed or missing.
 toml::table read_config_toml(const std::filesystem::path& dir);
+// An effective config (`text` begins with kConfigHeader) written before issue 21 names neither
+// scene.preset nor run.pool_from: its scene was easy-v1 (whose exit rule it could not write) and
+// its pool the last generation's best. Adds scene.preset = "easy-v1" and run.pool_from =
+// "last_generation" where absent, so that it reads as what the run did; any other config is left
+// alone.
+void complete_legacy_config(toml::table& config, std::string_view text);
 
 // --- the process that writes a run folder --------------------------------------------------
 

@@ -20,6 +20,30 @@ PhysicsDef default_physics_def() {
 SceneDef default_scene_def() {
   return SceneDef{};
 }
+
+SceneDef scene_def(ScenePreset preset) {
+  SceneDef s;
+  s.preset = preset;
+  if (preset == ScenePreset::EasyV1) {
+    // The values every scene had before issue 21 (snakebot main edaca13).
+    s.exit = CorridorExit::Open;
+    s.wall_friction = 0.1;
+    s.rough_box_count = 90;
+    s.rough_size_min_m = 0.02;
+    s.rough_size_max_m = 0.06;
+    s.rough_height_min_m = 0.005;
+    s.rough_height_max_m = 0.02;
+  }
+  return s;
+}
+
+std::string_view name(ScenePreset p) {
+  return p == ScenePreset::EasyV1 ? "easy-v1" : "paper";
+}
+
+std::string_view name(CorridorExit e) {
+  return e == CorridorExit::Open ? "open" : "ends_trial";
+}
 TerminalUnits default_terminal_units() {
   return TerminalUnits{};
 }
@@ -74,12 +98,20 @@ PhysicsDef read_physics(TableReader& r) {
 }
 
 SceneDef read_scene(TableReader& r, double segment_radius_m) {
-  const SceneDef d;
+  // The preset first: it gives every other key its default.
+  const ScenePreset preset = r.choice("preset", ScenePreset::Paper,
+                                      {{name(ScenePreset::Paper), ScenePreset::Paper},
+                                       {name(ScenePreset::EasyV1), ScenePreset::EasyV1}});
+  const SceneDef d = scene_def(preset);
   SceneDef s;
+  s.preset = preset;
   s.corridor_width_lengths = r.real("corridor_width_lengths", d.corridor_width_lengths, 0.5, 100.0);
   s.corridor_length_lengths =
       r.real("corridor_length_lengths", d.corridor_length_lengths, 1.5, 1000.0);
   s.start_clearance_m = r.real("start_clearance_m", d.start_clearance_m, 0.0, 1.0);
+  s.exit = r.choice("exit", d.exit,
+                    {{name(CorridorExit::EndsTrial), CorridorExit::EndsTrial},
+                     {name(CorridorExit::Open), CorridorExit::Open}});
   s.wall_height_m = r.real("wall_height_m", d.wall_height_m, 0.01, 10.0);
   // A centre above the walls ends a trial as Escaped: a snake at rest must be below that.
   if (s.wall_height_m <= segment_radius_m) {

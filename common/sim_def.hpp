@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string_view>
 
 #include "common/config_reader.hpp"
 
@@ -61,17 +62,33 @@ struct PhysicsDef {
 // Whether a lid closes the corridor at the walls' height, so that nothing can climb out.
 enum class CorridorLid : std::uint8_t { Open, Closed };
 
+// What happens when the snake's centre of mass reaches the corridor's exit.
+enum class CorridorExit : std::uint8_t {
+  EndsTrial,  // the trial ends there, fitness 120 (the whole corridor), the time recorded
+  Open,       // the trial goes on past the exit and the fitness may pass 120 (easy-v1)
+};
+
+// The corridor a config starts from (scene.preset): every [scene] key it leaves out takes the
+// preset's value (docs/manual.md "Scenes").
+enum class ScenePreset : std::uint8_t {
+  Paper,   // calibrated to the paper's task (docs/results.md "Calibration"); the default
+  EasyV1,  // the corridor of every experiment before issue 21 (results/mid, mid-pool*, laptop)
+};
+
 // Geometry of the scenes. Lengths along the corridor are fractions of "the way": the distance
 // from the snake's starting centre of mass to the corridor's exit (fitness 120 = the whole way).
+// The member defaults are the Paper preset's values; scene_def(ScenePreset) gives either.
 struct SceneDef {
-  double corridor_width_lengths = 1.0;   // inner width, in snake lengths
-  double corridor_length_lengths = 7.0;  // from the closed end's inner face to the exit, in lengths
-  double start_clearance_m = 0.005;      // gap between the closed end and the stretched snake, m
-  double wall_height_m = 0.9;            // walls and tall boxes, m (docs/manual.md "Scenes")
-  double wall_thickness_m = 0.1;         // walls and closed end, m
-  double wall_friction = 0.1;            // Coulomb coefficient of walls, tall boxes and lid
-  CorridorLid lid = CorridorLid::Open;   // Closed: a ceiling at wall height (not in the paper)
-  double floor_friction = 1.0;           // Coulomb coefficient of the floor (plain and corridor)
+  ScenePreset preset = ScenePreset::Paper;  // which preset the other values started from
+  double corridor_width_lengths = 1.0;      // inner width, in snake lengths
+  double corridor_length_lengths = 7.0;     // from the closed end's inner face to the exit, lengths
+  double start_clearance_m = 0.005;         // gap between the closed end and the stretched snake, m
+  CorridorExit exit = CorridorExit::EndsTrial;  // what reaching the exit does
+  double wall_height_m = 0.9;                   // walls and tall boxes, m (docs/manual.md "Scenes")
+  double wall_thickness_m = 0.1;                // walls and closed end, m
+  double wall_friction = 1.0;                   // Coulomb coefficient of walls, tall boxes and lid
+  CorridorLid lid = CorridorLid::Open;  // Closed: a ceiling at wall height (not in the paper)
+  double floor_friction = 1.0;          // Coulomb coefficient of the floor (plain and corridor)
 
   // Tall boxes: group 1 stands on the left wall (+y), group 2 on the right wall (-y).
   int tall_boxes_per_group = 3;           // boxes side by side along the corridor in each group
@@ -82,16 +99,22 @@ struct SceneDef {
   double group2_end_way = 100.0 / 120.0;  // where group 2 ends: fitness 100 = past it
 
   // Rough terrain: boxes of random size, place and yaw on the floor, from the map seed.
-  int rough_box_count = 90;           // number of small boxes
-  double rough_start_way = 0.10;      // first x of the rough region, fraction of the way
-  double rough_end_way = 0.95;        // last x of the rough region, fraction of the way
-  double rough_size_min_m = 0.02;     // side length (x and y, drawn separately), m
-  double rough_size_max_m = 0.06;     // m
-  double rough_height_min_m = 0.005;  // m
-  double rough_height_max_m = 0.02;   // m
-  double rough_friction = 1.0;        // Coulomb coefficient of the small boxes
+  int rough_box_count = 400;         // number of small boxes
+  double rough_start_way = 0.10;     // first x of the rough region, fraction of the way
+  double rough_end_way = 0.95;       // last x of the rough region, fraction of the way
+  double rough_size_min_m = 0.03;    // side length (x and y, drawn separately), m
+  double rough_size_max_m = 0.10;    // m
+  double rough_height_min_m = 0.01;  // m
+  double rough_height_max_m = 0.05;  // m
+  double rough_friction = 1.0;       // Coulomb coefficient of the small boxes
   bool operator==(const SceneDef&) const = default;
 };
+
+// The scene a preset names, every value at the preset's.
+SceneDef scene_def(ScenePreset preset);
+// "paper", "easy-v1"; "ends_trial", "open".
+std::string_view name(ScenePreset p);
+std::string_view name(CorridorExit e);
 
 // The units of the GP terminals: what value `time` and `segment_ID` take, in rad, so that the
 // paper's Eq. 1 form C1 sin(ID + time + C2) is a sidewinding gait.

@@ -35,7 +35,8 @@ struct TrialSpec {
 };
 
 struct TrialResult {
-  double fitness = 0.0;          // 120 x progress / (start-to-exit distance), >= 0; 0 if not Ok
+  double fitness = 0.0;          // 120 x progress / (start-to-exit distance), >= 0; 0 if not Ok;
+                                 // at most 120 in a corridor whose exit ends the trial
   double progress_m = 0.0;       // final progress of the centre of mass along the axis (+x), m
   double distance_m = 0.0;       // straight-line horizontal displacement of the centre of mass, m
   double peak_progress_m = 0.0;  // largest progress reached at any control step, m
@@ -44,6 +45,9 @@ struct TrialResult {
   int sensor_activations = 0;    // (control step, segment) pairs with an active LRF seeing a hit
   int control_steps = 0;         // control steps completed (400 for a full 16 s trial)
   double simulated_s = 0.0;      // simulated time completed, s
+  // When the centre of mass reached the corridor's exit, ending the trial (scene.exit =
+  // "ends_trial"), s; empty when it did not (and always on the plain or with exit "open").
+  std::optional<double> exit_time_s;
   TrialStatus status = TrialStatus::Ok;
   std::string message;          // why a trial is Unstable, Escaped or Error; empty when Ok
   std::uint64_t pose_hash = 0;  // hash of the bit patterns of every body's final pose

@@ -189,7 +189,7 @@ class Engine {
       if (stop_requested()) return stopped();
       if (stage_over(config_, s_.stage, s_.generation, s_.population, s_.fitness)) {
         if (s_.stage == Stage::Locomotion) {
-          hand_over_pool();
+          if (!hand_over_pool()) return stopped();
           begin_stage();
           s_.fitness.clear();
           if (!evaluate_and_record()) return stopped();
@@ -209,19 +209,77 @@ class Engine {
     }
   }
 
-  // Stage 1's pool to stage 2 (pool.xml), and stage 2 from now on.
-  void hand_over_pool() {
-    HandedPool pool = stage1_pool(config_, s_.population, s_.fitness);
-    s_.pool = std::move(pool.genomes);
-    s_.pool_fitness = std::move(pool.fitness);
-    write_genomes_file((fs::path(dir_) / "pool.xml").string(), s_.pool, &s_.pool_fitness);
+  // Stage 1's pool to stage 2 (pool.xml), and stage 2 from now on. False if stopped while the
+  // candidates were re-run (the run then resumes from stage 1's last checkpoint, and re-runs
+  // them again: the same trials, the same pool).
+  bool hand_over_pool() {
+    HandedPool pool;
+    if (config_.pool_from == PoolSource::LastGeneration) {
+      pool = stage1_pool(config_, s_.population, s_.fitness, s_.generation);
+    } else {
+      const std::vector<HallOfFameEntry> entries = s_.hall_of_fame->of_stage(Stage::Locomotion);
+      std::vector<Genome> candidates;
+      for (const HallOfFameEntry& e : entries)
+        candidates.push_back(e.genome);
+      const GenerationTrials rerun = pool_rerun_trials(config_, s_.generation);
+      std::optional<GenerationScore> score;
+      try {
+        score = population_evaluator_.evaluate(candidates, rerun);
+      } catch (const RuntimeFailure& e) {
+        write_summary(dir_, stop_summary());
+        log_->error("{}; {}", e.what(), checkpoint_note());
+        throw;
+      }
+      if (!score) return false;
+      s_.simulations += score->simulated;
+      s_.evaluations += score->evaluations;
+      pool = rank_pool(config_, entries, score->fitness, rerun);
+    }
+    s_.pool = pool.genomes;
+    s_.pool_fitness = pool.fitness;
+    write_pool_file(pool);
+    std::string generations;
+    for (std::size_t k = 0; k < pool.generations.size(); ++k)
+      generations.append(k == 0 ? "" : ", ").append(std::to_string(pool.generations[k]));
+    const auto [lo, hi] =
+        std::minmax_element(pool.recorded_fitness.begin(), pool.recorded_fitness.end());
+    const bool rerun = config_.pool_from == PoolSource::HallOfFame;
     log_->info(
-        "stage 1 ended at generation {} (stop: {}): pool of {} distinct genome(s){} "
-        "(fitness {:.2f} to {:.2f}) written to pool.xml",
+        "stage 1 ended at generation {} (stop: {}): pool of {} distinct genome(s){} from {}, "
+        "{} {:.2f} to {:.2f}{}, from generation(s) {}, written to pool.xml",
         s_.generation, stage1_stop_name(config_.stage1_stop), s_.pool.size(), pool_shortfall(),
-        s_.pool_fitness.empty() ? 0.0 : s_.pool_fitness.front(),
-        s_.pool_fitness.empty() ? 0.0 : s_.pool_fitness.back());
+        rerun ? "the hall of fame" : "the last generation",
+        rerun ? "mean of " + std::to_string(config_.pool_trials) + " fresh plain trials"
+              : std::string("fitness"),
+        pool.fitness.empty() ? 0.0 : pool.fitness.front(),
+        pool.fitness.empty() ? 0.0 : pool.fitness.back(),
+        rerun && !pool.recorded_fitness.empty()
+            ? fmt::format(" (recorded in evolution: {:.2f} to {:.2f})", *lo, *hi)
+            : std::string(),
+        generations);
     s_.stage = Stage::Sensing;
+    return true;
+  }
+
+  // pool.xml: each genome with the fitness that ranked it, its recorded fitness and where both
+  // came from.
+  void write_pool_file(const HandedPool& pool) const {
+    std::string seeds;
+    for (const std::uint64_t seed : pool.rerun.trial_seeds)
+      seeds.append(seeds.empty() ? "" : " ").append(std::to_string(seed));
+    std::vector<GenomeRecord> records;
+    for (std::size_t k = 0; k < pool.genomes.size(); ++k) {
+      GenomeRecord r{pool.genomes[k], pool.fitness[k], {}, std::nullopt};
+      r.label = "stage 1 generation " + std::to_string(pool.generations[k]);
+      if (config_.pool_from == PoolSource::HallOfFame) {
+        r.recorded_fitness = pool.recorded_fitness[k];
+        r.label += "; fitness: " + std::string(aggregate_name(config_.aggregate)) + " of " +
+                   std::to_string(pool.rerun.trial_seeds.size()) +
+                   " trials on the plain, trial seeds " + seeds;
+      }
+      records.push_back(std::move(r));
+    }
+    write_genome_records_file((fs::path(dir_) / "pool.xml").string(), records);
   }
 
   // Evaluates the current population (every trial of every genome, reusing known results),

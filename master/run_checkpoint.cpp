@@ -245,7 +245,9 @@ CheckpointState checkpoint_to_resume(const RunConfig& config, const std::string&
   std::string cp_source;
   CheckpointState cp = read_checkpoint_to_resume(dir, fallback, SayFallback::Say, &cp_source);
   const std::string source = (fs::path(dir) / kCheckpointFile).string() + " (its config)";
-  const RunConfig stored = read_run_config(parse_toml_text(cp.config_text, source), source);
+  toml::table stored_table = parse_toml_text(cp.config_text, source);
+  complete_legacy_config(stored_table, cp.config_text);
+  const RunConfig stored = read_run_config(std::move(stored_table), source);
   const auto diffs = evolution_differences(stored.effective, config.effective);
   if (!diffs.empty()) {
     std::string list;

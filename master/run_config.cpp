@@ -10,6 +10,7 @@
 #include "common/hall_of_fame.hpp"
 #include "common/parse_number.hpp"
 #include "common/run_folder.hpp"
+#include "common/text_file.hpp"
 
 namespace snakebot {
 
@@ -23,6 +24,10 @@ std::string_view stage1_stop_name(Stage1Stop s) {
       return "generations";
   }
   return "?";
+}
+
+std::string_view pool_source_name(PoolSource s) {
+  return s == PoolSource::LastGeneration ? "last_generation" : "hall_of_fame";
 }
 
 std::string_view curriculum_name(Curriculum c) {
@@ -68,6 +73,11 @@ RunConfig read_run_config(const toml::table& table, const std::string& source) {
   c.seed_pool = recorded_seed_pool(c.seed_pool);
   c.hall_of_fame = static_cast<std::uint32_t>(
       run.integer("hall_of_fame", 10, kHallOfFameMinSize, kHallOfFameMaxSize));
+  c.pool_from =
+      run.choice("pool_from", PoolSource::HallOfFame,
+                 {{pool_source_name(PoolSource::HallOfFame), PoolSource::HallOfFame},
+                  {pool_source_name(PoolSource::LastGeneration), PoolSource::LastGeneration}});
+  c.pool_trials = static_cast<std::uint32_t>(run.integer("pool_trials", 5, 1, 1000));
   run.finish();
 
   TableReader fit = root.sub("fitness");
@@ -93,6 +103,13 @@ RunConfig read_run_config(const toml::table& table, const std::string& source) {
 
   TableReader gp = root.sub("gp");
   c.gp = read_gp_def(gp);
+  // The pool's candidates are the hall's genomes: it must hold a pool's worth.
+  if (c.pool_from == PoolSource::HallOfFame && c.hall_of_fame < c.gp.pool_size)
+    run.fail("hall_of_fame", "= " + std::to_string(c.hall_of_fame) +
+                                 " is below gp.pool_size = " + std::to_string(c.gp.pool_size) +
+                                 ", and run.pool_from = \"hall_of_fame\" draws the pool from it: "
+                                 "raise run.hall_of_fame or set run.pool_from = "
+                                 "\"last_generation\"");
   c.sim = read_sim_def(root);
 
   TableReader dispatch = root.sub("dispatch");
@@ -135,6 +152,7 @@ RunConfig configure(toml::table t, const std::string& source,
 RunConfig load_run_config(const std::string& path, const std::vector<std::string>& overrides,
                           const std::string& seed_override) {
   toml::table t = parse_toml_file(path);
+  complete_legacy_config(t, read_text_file(path));
   // Every key has a default, so an empty file would start a paper-size run: a mistake (a file
   // truncated, the wrong file), never a request.
   if (t.empty())
@@ -148,7 +166,9 @@ RunConfig load_run_config(const std::string& path, const std::vector<std::string
 RunConfig load_run_config_text(const std::string& text, const std::string& source,
                                const std::vector<std::string>& overrides,
                                const std::string& seed_override) {
-  return configure(parse_toml_text(text, source), source, overrides, seed_override);
+  toml::table t = parse_toml_text(text, source);
+  complete_legacy_config(t, text);
+  return configure(std::move(t), source, overrides, seed_override);
 }
 
 std::string config_text(const RunConfig& c) {

@@ -32,6 +32,14 @@ enum class Stage1Stop : std::uint8_t {
   Generations,  // never early: all stage1_generations
 };
 
+// Where stage 1's pool comes from.
+enum class PoolSource : std::uint8_t {
+  HallOfFame,      // the stage's hall of fame, each genome re-run on run.pool_trials fresh trials
+                   // on the plain and ranked by that (aggregated) fitness
+  LastGeneration,  // the last generation's best distinct genomes by their recorded fitness (the
+                   // rule before issue 21; a run folder written before it reads as this)
+};
+
 struct RunConfig {
   // [run]
   Approach approach = Approach::Gt;
@@ -43,6 +51,8 @@ struct RunConfig {
   Stage1Stop stage1_stop = Stage1Stop::Pool;  // ... or, for stage 1, as this says
   std::string seed_pool;                      // a pool file: skip stage 1 and seed stage 2 from it
   std::uint32_t hall_of_fame = 10;            // distinct genomes kept per stage in the hall of fame
+  PoolSource pool_from = PoolSource::HallOfFame;  // where stage 1's pool comes from
+  std::uint32_t pool_trials = 5;  // fresh trials each pool candidate is re-run on (HallOfFame)
 
   // [fitness]
   int trials = 1;  // trials per genome (N); 1 reproduces the paper
@@ -92,5 +102,6 @@ std::vector<std::string> evolution_differences(const toml::table& before, const 
 
 std::string_view stage1_stop_name(Stage1Stop s);  // "first", "pool", "generations"
 std::string_view curriculum_name(Curriculum c);
+std::string_view pool_source_name(PoolSource s);  // "hall_of_fame", "last_generation"
 
 }  // namespace snakebot

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "common/random.hpp"
 #include "master/seeding.hpp"
 
 namespace snakebot {
@@ -64,11 +65,44 @@ bool stage_over(const RunConfig& config, Stage stage, std::uint32_t generation,
 }
 
 HandedPool stage1_pool(const RunConfig& config, const std::vector<Genome>& population,
-                       const std::vector<double>& fitness) {
+                       const std::vector<double>& fitness, std::uint32_t generation) {
   HandedPool pool;
   for (std::size_t i : best_distinct_indices(population, fitness, config.gp.pool_size)) {
     pool.genomes.push_back(population[i]);
     pool.fitness.push_back(fitness[i]);
+    pool.recorded_fitness.push_back(fitness[i]);
+    pool.generations.push_back(generation);
+  }
+  return pool;
+}
+
+GenerationTrials pool_rerun_trials(const RunConfig& config, std::uint32_t generation) {
+  GenerationTrials t;
+  t.scene.kind = SceneKind::Plain;
+  t.scene.terrain = Terrain::Smooth;
+  t.scene.map_seed = config.map_seed;
+  for (std::uint32_t k = 0; k < config.pool_trials; ++k)
+    t.trial_seeds.push_back(derive_seed(config.seed, stage_number(Stage::Locomotion), generation, k,
+                                        StreamPurpose::PoolTrials));
+  return t;
+}
+
+HandedPool rank_pool(const RunConfig& config, const std::vector<HallOfFameEntry>& candidates,
+                     const std::vector<double>& rerun_fitness, const GenerationTrials& rerun) {
+  std::vector<std::size_t> order(candidates.size());
+  for (std::size_t i = 0; i < order.size(); ++i)
+    order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return rerun_fitness[a] > rerun_fitness[b];
+  });
+  HandedPool pool;
+  pool.rerun = rerun;
+  for (std::size_t k = 0; k < order.size() && k < config.gp.pool_size; ++k) {
+    const HallOfFameEntry& e = candidates[order[k]];
+    pool.genomes.push_back(e.genome);
+    pool.fitness.push_back(rerun_fitness[order[k]]);
+    pool.recorded_fitness.push_back(e.fitness);
+    pool.generations.push_back(e.generation);
   }
   return pool;
 }

@@ -7,7 +7,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "common/evolution_trials.hpp"
 #include "common/genome.hpp"
+#include "common/hall_of_fame.hpp"
 #include "common/stage.hpp"
 #include "common/trial_types.hpp"
 #include "master/run_config.hpp"
@@ -47,12 +49,25 @@ bool stage_over(const RunConfig& config, Stage stage, std::uint32_t generation,
                 const std::vector<Genome>& population, const std::vector<double>& fitness);
 
 // What stage 1 hands over to stage 2: its gp.pool_size best distinct genomes, best first (fewer
-// when the population held fewer distinct ones).
+// when there were fewer distinct ones), with where each came from.
 struct HandedPool {
   std::vector<Genome> genomes;
-  std::vector<double> fitness;
+  std::vector<double> fitness;             // what ranks them: the re-run or the recorded fitness
+  std::vector<double> recorded_fitness;    // as the evolution scored them
+  std::vector<std::uint32_t> generations;  // the stage-1 generation that scored each
+  GenerationTrials rerun;                  // the re-run's trials (no seeds for LastGeneration)
 };
+// PoolSource::LastGeneration: the best distinct genomes of the last generation, by fitness.
 HandedPool stage1_pool(const RunConfig& config, const std::vector<Genome>& population,
-                       const std::vector<double>& fitness);
+                       const std::vector<double>& fitness, std::uint32_t generation);
+
+// PoolSource::HallOfFame: the trials that re-run the candidates: run.pool_trials fresh seeds
+// (derive_seed(run seed, 1, generation, k, PoolTrials)) on the plain, after stage-1 generation
+// `generation`, the last.
+GenerationTrials pool_rerun_trials(const RunConfig& config, std::uint32_t generation);
+// The gp.pool_size candidates (stage 1's hall of fame, best first) with the best re-run fitness,
+// best first; ties keep the hall's order.
+HandedPool rank_pool(const RunConfig& config, const std::vector<HallOfFameEntry>& candidates,
+                     const std::vector<double>& rerun_fitness, const GenerationTrials& rerun);
 
 }  // namespace snakebot

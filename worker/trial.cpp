@@ -149,6 +149,8 @@ TrialResult TrialRunner::simulate(const Genome* genome, const TrialSpec& spec,
   TrialResult r;
   r.peak_height_m = highest_top(body, p.segment_radius_m);
   std::array<bool, kSegmentCount> past_exit{};
+  const bool ends_at_exit =
+      layout.kind == SceneKind::Corridor && def_.scene.exit == CorridorExit::EndsTrial;
   JointTargets desired;
   SegmentValues readings = SegmentValues::Zero();
   LrfRays rays{};
@@ -192,10 +194,15 @@ TrialResult TrialRunner::simulate(const Genome* genome, const TrialSpec& spec,
       r.message = *escaped;
       break;
     }
+    // The paper's 120 is "the fitness required to clear the whole corridor": there it ends.
+    if (ends_at_exit && com.x() >= layout.exit_x_m) {
+      r.exit_time_s = t_end;
+      break;
+    }
   }
   r.pose_hash = body.pose_hash();
-  r.fitness =
-      r.status == TrialStatus::Ok ? 120.0 * std::max(0.0, r.progress_m) / layout.way_m() : 0.0;
+  const double progress = ends_at_exit ? std::min(r.progress_m, layout.way_m()) : r.progress_m;
+  r.fitness = r.status == TrialStatus::Ok ? 120.0 * std::max(0.0, progress) / layout.way_m() : 0.0;
   return r;
 }
 

@@ -104,7 +104,7 @@ TEST(StagePolicy, PoolRuleNeedsThatManyDistinctGenomes) {
   const std::vector<Genome> copies(8, population()[0]);
   const std::vector<double> f(8, 150.0);
   EXPECT_FALSE(stage_over(config({"run.stage1_stop=\"pool\""}), Stage::Locomotion, 0, copies, f));
-  const HandedPool pool = stage1_pool(config({}), copies, f);
+  const HandedPool pool = stage1_pool(config({}), copies, f, 0);
   EXPECT_EQ(pool.genomes.size(), 1u);
 }
 
@@ -118,7 +118,7 @@ TEST(StagePolicy, StageTwoEndsAtTheTargetOrTheCap) {
 
 TEST(StagePolicy, StageOneHandsOverItsBestDistinctGenomesBestFirst) {
   const std::vector<Genome> pop = population();
-  const HandedPool pool = stage1_pool(config({}), pop, {10, 50, 30, 80, 0, 0, 0, 70});
+  const HandedPool pool = stage1_pool(config({}), pop, {10, 50, 30, 80, 0, 0, 0, 70}, 0);
   ASSERT_EQ(pool.genomes.size(), 3u);
   EXPECT_EQ(pool.fitness, (std::vector<double>{80, 70, 50}));
   EXPECT_EQ(pool.genomes[0], pop[3]);
