@@ -160,7 +160,7 @@ TEST(GenomeXml, ADocumentSaysWhetherItIsOneGenomeOrAPool) {
 
 TEST(GenomeXml, LabelAndFitnessOfARecord) {
   pugi::xml_document doc;
-  GenomeRecord r{genome_from_xml(kExample, "example"), 0.75, "a <tricky> & \"quoted\" label"};
+  GenomeRecord r{genome_from_xml(kExample, "example"), 0.75, "a <tricky> & \"quoted\" label", 62.5};
   append_genome(doc, r);
   std::ostringstream text;
   doc.save(text);
@@ -168,6 +168,7 @@ TEST(GenomeXml, LabelAndFitnessOfARecord) {
   ASSERT_EQ(back.size(), 1u);
   EXPECT_EQ(back[0].genome, r.genome);
   EXPECT_EQ(back[0].fitness, 0.75);
+  EXPECT_EQ(back[0].recorded_fitness, 62.5);
   EXPECT_EQ(back[0].label, r.label);
 }
 
@@ -512,7 +513,7 @@ TEST(GenomeXmlRules, RootAttributes) {
       "");
   EXPECT_READ_ERROR(
       document("<time/>", "<adf/>", lrf, R"(version="2" colour="red")"), 2,
-      "<genome> has an unexpected attribute colour (allowed: version, fitness, label)");
+      "<genome> has an unexpected attribute colour (allowed: version, fitness, label, recorded_fitness)");
   EXPECT_READ_ERROR(document("<time/>", "<adf/>", lrf, R"(version="2" fitness="good")"), 2,
                     "<genome> attribute fitness=\"good\" is not a decimal number");
   EXPECT_READ_ERROR(document("<time/>", "<adf/>", lrf, R"(version="2" fitness="inf")"), 2,

@@ -48,6 +48,15 @@ TEST(Protocol, ResultRoundTripIsBitExact) {
   EXPECT_EQ(back, r);
   EXPECT_EQ(back.status, TrialStatus::Escaped);
   EXPECT_EQ(back.peak_height_m, r.peak_height_m);
+  // A trial that ended at the corridor's exit carries the time, bit for bit.
+  r.status = TrialStatus::Ok;
+  r.message.clear();
+  r.exit_time_s = 0.1 * 93;
+  EXPECT_EQ(decode_result(encode_result(r), "test"), r);
+  EXPECT_THAT(encode_result(r), HasSubstr(" exit="));
+  r.exit_time_s.reset();
+  EXPECT_THAT(encode_result(r), HasSubstr(" exit=none"));
+  EXPECT_EQ(decode_result(encode_result(r), "test"), r);
 }
 
 TEST(Protocol, MalformedMessagesNameTheProblem) {

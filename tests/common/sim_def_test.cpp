@@ -49,6 +49,21 @@ TEST(SimDef, ExampleConfigListsEveryKeyWithItsDefault) {
   }
 }
 
+// scene.preset gives the other scene keys their defaults; keys given still override it.
+TEST(SimDef, AScenePresetSetsTheDefaultsOfTheSceneKeys) {
+  EXPECT_EQ(read_text("").scene, scene_def(ScenePreset::Paper));
+  const SimDef v1 = read_text("[scene]\npreset = \"easy-v1\"\n");
+  EXPECT_EQ(v1.scene, scene_def(ScenePreset::EasyV1));
+  EXPECT_EQ(v1.scene.exit, CorridorExit::Open);
+  const SimDef mixed = read_text("[scene]\npreset = \"easy-v1\"\nexit = \"ends_trial\"\n");
+  EXPECT_EQ(mixed.scene.exit, CorridorExit::EndsTrial);
+  EXPECT_EQ(mixed.scene.wall_friction, 0.1);
+  EXPECT_THAT(input_error_of([] { read_text("[scene]\npreset = \"easy\"\n"); }),
+              HasSubstr("sim.toml:2: key \"scene.preset\" must be one of paper, easy-v1"));
+  EXPECT_THAT(input_error_of([] { read_text("[scene]\nexit = \"closed\"\n"); }),
+              HasSubstr("key \"scene.exit\" must be one of ends_trial, open"));
+}
+
 TEST(SimDef, ReadsOverridesAndLeavesOtherTablesAlone) {
   const SimDef s = read_text(
       "[physics]\nsubsteps_per_control = 8\n[scene]\nlid = \"closed\"\n[controller]\n"

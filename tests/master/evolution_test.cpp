@@ -23,6 +23,7 @@
 #include "common/run_folder.hpp"
 #include "common/text_file.hpp"
 #include "master/seeding.hpp"
+#include "master/stage_policy.hpp"
 #include "support/files.hpp"
 #include "support/input_error.hpp"
 #include "support/run_folder_fixture.hpp"
@@ -77,10 +78,13 @@ class FakeEvaluator final : public BatchEvaluator {
   std::size_t calls_ = 0;
 };
 
+// The pool is the last generation's best here, so that one batch is one generation; the hall of
+// fame's re-run pool has a test of its own (EvolutionPool).
 const char* kBase = R"(
 [run]
 approach = "gt"
 seed = 3
+pool_from = "last_generation"
 stage1_generations = 4
 stage2_generations = 4
 target_fitness = 1000
@@ -612,6 +616,63 @@ TEST(EvolutionHallOfFame, ACheckpointWithoutOneResumesWithAHallThatBeginsThere) 
     fs::remove_all(dir);
   }
   fs::remove_all(ref);
+}
+
+// run.pool_from = "hall_of_fame": after stage 1's last generation one batch more re-runs the
+// stage's hall of fame on run.pool_trials fresh plain trials; the pool is the best of that re-run,
+// pool.xml says where each genome came from, and a stop during the re-run resumes to the same run.
+TEST(EvolutionPool, TheHallOfFameIsReRunAndTheBestOfTheReRunFormThePool) {
+  const RunConfig c = config({"run.pool_from=\"hall_of_fame\"", "run.pool_trials=3"});
+  const std::string dir = scratch("pool_rerun");
+  FakeEvaluator runner;
+  ASSERT_EQ(start_run(c, dir, runner), EvolveOutcome::Finished);
+  ASSERT_EQ(runner.batches.size(), 9u);  // 4 + the re-run + 4
+  const std::vector<Asked>& rerun = runner.batches[4];
+  const HallOfFame hall = read_hall_of_fame_file(dir + "/" + kHallOfFameFile);
+  const std::vector<HallOfFameEntry> stage1 = hall.of_stage(Stage::Locomotion);
+  const GenerationTrials trials = pool_rerun_trials(c, 3);
+  // Every hall genome on every re-run trial, once (dispatched longest first, so in any order).
+  ASSERT_EQ(rerun.size(), stage1.size() * 3);
+  std::map<std::pair<GenomeKey, std::uint64_t>, double> asked;
+  for (const Asked& a : rerun) {
+    EXPECT_EQ(a.trial.scene.kind, SceneKind::Plain);
+    asked[{a.genome, a.trial.trial_seed}] = a.fitness;
+  }
+  // The pool: the three best re-run means, best first.
+  std::vector<std::pair<double, std::size_t>> means;
+  for (std::size_t g = 0; g < stage1.size(); ++g) {
+    double sum = 0;
+    for (const std::uint64_t seed : trials.trial_seeds) {
+      const auto it = asked.find({genome_key(genome_to_xml(stage1[g].genome)), seed});
+      ASSERT_NE(it, asked.end()) << "hall genome " << g << " not re-run on trial seed " << seed;
+      sum += it->second;
+    }
+    means.push_back({-sum / 3.0, g});
+  }
+  std::stable_sort(means.begin(), means.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  const std::vector<GenomeRecord> pool = read_genome_records_file(dir + "/pool.xml");
+  ASSERT_EQ(pool.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    const HallOfFameEntry& e = stage1[means[k].second];
+    EXPECT_EQ(pool[k].genome, e.genome);
+    EXPECT_NEAR(*pool[k].fitness, -means[k].first, 1e-9);
+    EXPECT_EQ(pool[k].recorded_fitness, e.fitness);
+    EXPECT_THAT(pool[k].label, HasSubstr("stage 1 generation " + std::to_string(e.generation)));
+    EXPECT_THAT(pool[k].label, HasSubstr("trial seeds " + std::to_string(trials.trial_seeds[0])));
+  }
+  EXPECT_THAT(slurp(dir + "/log.txt"), HasSubstr("from the hall of fame, mean of 3 fresh plain"));
+  // Stopped during the re-run: the resume re-runs it, to the same end.
+  const std::string stopped = scratch("pool_rerun_stopped");
+  FakeEvaluator stopping(5);
+  ASSERT_EQ(start_run(c, stopped, stopping), EvolveOutcome::Stopped);
+  FakeEvaluator rest;
+  ASSERT_EQ(continue_run(c, stopped, rest, CheckpointFallback::Never), EvolveOutcome::Finished);
+  EXPECT_EQ(stats_without_wall(dir), stats_without_wall(stopped));
+  EXPECT_EQ(slurp(dir + "/pool.xml"), slurp(stopped + "/pool.xml"));
+  EXPECT_EQ(slurp(dir + "/best.xml"), slurp(stopped + "/best.xml"));
+  for (const std::string& d : {dir, stopped})
+    fs::remove_all(d);
 }
 
 }  // namespace

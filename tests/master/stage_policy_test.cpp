@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "common/errors.hpp"
+
 #include "common/config_reader.hpp"
 #include "master/seeding.hpp"
 
@@ -124,6 +126,38 @@ TEST(StagePolicy, StageOneHandsOverItsBestDistinctGenomesBestFirst) {
   EXPECT_EQ(pool.genomes[0], pop[3]);
   EXPECT_EQ(pool.genomes[1], pop[7]);
   EXPECT_EQ(pool.genomes[2], pop[1]);
+}
+
+// The pool from the hall of fame: ranked by the re-run fitness, not the recorded one, keeping
+// where each came from; the re-run's trials are fresh plain seeds of their own stream.
+TEST(StagePolicy, TheHallOfFamePoolIsRankedByTheReRun) {
+  const std::vector<Genome> pop = population();
+  const RunConfig c = config({"run.pool_trials=4"});
+  EXPECT_EQ(c.pool_from, PoolSource::HallOfFame);
+  std::vector<HallOfFameEntry> hall;
+  for (std::uint32_t i = 0; i < 5; ++i) {
+    HallOfFameEntry e;
+    e.genome = pop[i];
+    e.fitness = 100.0 - i;  // best recorded first, as the hall keeps them
+    e.stage = Stage::Locomotion;
+    e.generation = 10 + i;
+    hall.push_back(e);
+  }
+  const GenerationTrials rerun = pool_rerun_trials(c, 9);
+  ASSERT_EQ(rerun.trial_seeds.size(), 4u);
+  EXPECT_EQ(rerun.scene.kind, SceneKind::Plain);
+  EXPECT_NE(rerun.trial_seeds, pool_rerun_trials(c, 8).trial_seeds);
+  EXPECT_EQ(rerun.trial_seeds, pool_rerun_trials(c, 9).trial_seeds);
+  const HandedPool pool = rank_pool(c, hall, {20, 90, 50, 90, 10}, rerun);
+  ASSERT_EQ(pool.genomes.size(), 3u);  // gp.pool_size
+  EXPECT_EQ(pool.fitness, (std::vector<double>{90, 90, 50}));
+  EXPECT_EQ(pool.recorded_fitness, (std::vector<double>{99, 97, 98}));
+  EXPECT_EQ(pool.generations, (std::vector<std::uint32_t>{11, 13, 12}));
+  EXPECT_EQ(pool.genomes[0], pop[1]);  // a tie keeps the hall's order
+  EXPECT_EQ(pool.genomes[1], pop[3]);
+  // The hall must hold a pool's worth.
+  EXPECT_THROW(config({"run.hall_of_fame=2"}), InputError);
+  EXPECT_NO_THROW(config({"run.hall_of_fame=2", "run.pool_from=\"last_generation\""}));
 }
 
 }  // namespace
