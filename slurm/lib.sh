@@ -30,16 +30,39 @@ snakebot_run_status() {
 # Passes a signal the batch shell got on to the run. Open MPI's mpirun does not forward TERM or
 # INT: it ends the job itself (SIGTERM to every rank a second later, SIGKILL a second after that)
 # and exits 1, and the run would not be requeued. It forwards USR1, which snakebot takes as the
-# same stop: mpirun gets USR1 instead.
+# same stop: mpirun gets USR1 instead. The signal goes on first; what may be slow (squeue asks
+# slurmctld) comes after, so that the run never waits for it. Without a run going (before it is
+# started, after it ended) the signal is only recorded: the run is then not started.
 _snakebot_forward() {
-  local sig=$1 send=$1
+  local sig=$1 send=$1 first=""
+  _snakebot_interrupted=1
   if [ -z "${_snakebot_signalled:-}" ]; then
     _snakebot_signalled=$sig
-    _snakebot_left_at_signal=$(_snakebot_seconds_left)
+    first=1
   fi
   [ "${_snakebot_launcher:-}" = mpirun ] && [ "$sig" != USR1 ] && send=USR1
-  echo "snakebot-slurm: $(date -u +%FT%TZ) batch shell got SIG$sig; passing SIG$send to the run (pid ${_snakebot_child:-none})"
-  if [ -n "${_snakebot_child:-}" ]; then kill -s "$send" "$_snakebot_child" 2>/dev/null || true; fi
+  if [ -n "${_snakebot_child:-}" ]; then
+    kill -s "$send" "$_snakebot_child" 2>/dev/null || true
+    echo "snakebot-slurm: $(date -u +%FT%TZ) batch shell got SIG$sig; passed SIG$send to the run (pid $_snakebot_child)"
+  else
+    echo "snakebot-slurm: $(date -u +%FT%TZ) batch shell got SIG$sig; no run is going"
+  fi
+  if [ -n "$first" ]; then _snakebot_left_at_signal=$(_snakebot_seconds_left); fi
+}
+
+# From now on TERM, USR1 and INT to this shell are recorded (the first in _snakebot_signalled)
+# and passed on to the run once one is going (see _snakebot_forward), instead of killing the
+# shell, which would leave the job unrequeued. The sbatch scripts call it right after sourcing
+# lib.sh, so that a signal during their preparation is not lost; snakebot_slurm_run and
+# snakebot_slurm_report call it too. Idempotent: a signal recorded already stays recorded.
+snakebot_trap_signals() {
+  [ -n "${_snakebot_trapping:-}" ] && return 0
+  _snakebot_trapping=1
+  _snakebot_signalled=""
+  _snakebot_child=""
+  trap '_snakebot_forward TERM' TERM
+  trap '_snakebot_forward USR1' USR1
+  trap '_snakebot_forward INT' INT
 }
 
 # --- launching ------------------------------------------------------------------------------
@@ -144,11 +167,13 @@ snakebot_launch_cmd() {
 # snakebot_slurm_run RUN_DIR SNAKEBOT_ARGS...
 # Runs `snakebot SNAKEBOT_ARGS` under the launcher (srun, mpirun or none), passes TERM/USR1/INT that
 # reach the batch shell on to it, and when the run in RUN_DIR stopped at a signal (summary.json
-# status "stopped") requeues this job, whose next start resumes it. Returns snakebot's exit code
-# (0 for finished or stopped).
+# status "stopped") requeues this job, whose next start resumes it. A signal that came before the
+# run started (snakebot_trap_signals) keeps it from starting, and the job is requeued unless the
+# run is finished. Returns snakebot's exit code (0 for finished or stopped).
 snakebot_slurm_run() {
   local out=$1
   shift
+  snakebot_trap_signals
   local bin
   bin=$(snakebot_bin)
   local launcher=${SNAKEBOT_LAUNCHER:-srun}
@@ -157,6 +182,12 @@ snakebot_slurm_run() {
   echo "snakebot-slurm: $(date -u +%FT%TZ) job ${SLURM_JOB_ID:-?} restart ${SLURM_RESTART_COUNT:-0} on $(hostname): $out (status '${status:-new}')"
   snakebot_launch_cmd "$launcher" || return 2
   local -a cmd=("${_snakebot_cmd[@]}" "$bin" "$@")
+  if [ -n "$_snakebot_signalled" ]; then
+    echo "snakebot-slurm: SIG$_snakebot_signalled came before the run started; not starting it"
+    [ "$status" = finished ] && return 0
+    _snakebot_requeue "stopped before the start" || return 1
+    return 0
+  fi
   echo "snakebot-slurm: ${cmd[*]}"
   local rc=0
   _snakebot_run_child "${cmd[@]}" || rc=$?
@@ -173,23 +204,29 @@ snakebot_slurm_run() {
 # passed on to it (bash runs a trap only once its foreground child is done: the child runs in the
 # background and the shell waits, which a trapped signal interrupts; then it waits again for the
 # child to finish its checkpoint). Returns CMD's exit code; _snakebot_signalled is the first
-# signal the batch shell got ("" for none).
+# signal the batch shell got ("" for none). The traps stay after it returns (the requeue comes
+# next); _snakebot_child is "" again, so that no later signal goes to a pid used anew.
 _snakebot_run_child() {
-  _snakebot_child=""
-  _snakebot_signalled=""
+  snakebot_trap_signals
   _snakebot_launcher=${SNAKEBOT_LAUNCHER:-srun}
-  trap '_snakebot_forward TERM' TERM
-  trap '_snakebot_forward USR1' USR1
-  trap '_snakebot_forward INT' INT
+  local before=$_snakebot_signalled
   "$@" &
   _snakebot_child=$!
-  local rc=0
+  # A signal between the caller's look at _snakebot_signalled and the line above found no run.
+  if [ -z "$before" ] && [ -n "$_snakebot_signalled" ]; then _snakebot_forward "$_snakebot_signalled"; fi
+  local rc=0 status reported=""
   while true; do
-    wait "$_snakebot_child" && rc=0 || rc=$?
-    # wait returns > 128 when a trapped signal interrupted it; the child may still be running.
-    kill -0 "$_snakebot_child" 2>/dev/null || break
+    _snakebot_interrupted=""
+    wait "$_snakebot_child" 2>/dev/null && status=0 || status=$?
+    # 127: the previous wait had the child's status already (a trap ran just after it).
+    [ "$status" -eq 127 ] && [ -n "$reported" ] && break
+    rc=$status reported=1
+    # A trapped signal makes wait return 128 + its number at once, whether the child still runs
+    # or ends meanwhile: wait again, for its own exit code (bash keeps that of a child that ended
+    # until wait reports it; `kill -0` would lose it, and say 128 + N for a run that stopped).
+    if [ -z "$_snakebot_interrupted" ] || [ "$rc" -le 128 ]; then break; fi
   done
-  trap - TERM USR1 INT
+  _snakebot_child=""
   return "$rc"
 }
 
@@ -210,8 +247,11 @@ _snakebot_requeue() {
     echo "snakebot-slurm: requeue refused; resume with: sbatch ... (same arguments)" >&2
     return 1
   }
+  # Slurm's TERM ends this instance during the wait (the trap records it); the sleep goes with it.
   sleep 60 &
-  wait $! || true
+  local pause=$!
+  wait "$pause" || true
+  kill "$pause" 2>/dev/null || true
   return 0
 }
 
@@ -237,10 +277,12 @@ _snakebot_seconds_left() {
 # The report keeps no checkpoint: on a signal (preemption, scancel -b) it is stopped and this job
 # requeued, and its next start does the report again from the beginning; a signal that comes
 # within SNAKEBOT_REPORT_MARGIN (600) s of the time limit is the limit itself, where a rerun would
-# hit the same limit: then the job ends failed, saying to give the report more time or ranks.
+# hit the same limit: then the job ends failed, saying to give the report more time or ranks. A
+# signal before the report started keeps it from starting, with the same decision.
 snakebot_slurm_report() {
   local dir=$1
   shift
+  snakebot_trap_signals
   local bin
   bin=$(snakebot_bin)
   local launcher=${SNAKEBOT_LAUNCHER:-srun}
@@ -248,10 +290,15 @@ snakebot_slurm_report() {
   echo "snakebot-slurm: $(date -u +%FT%TZ) job ${SLURM_JOB_ID:-?} restart ${SLURM_RESTART_COUNT:-0} on $(hostname): report $dir"
   SNAKEBOT_LAUNCHER=$launcher snakebot_launch_cmd "$launcher" || return 2
   local -a cmd=("${_snakebot_cmd[@]}" "$bin" report "$dir" "$@")
-  echo "snakebot-slurm: ${cmd[*]}"
   local rc=0 left
-  SNAKEBOT_LAUNCHER=$launcher _snakebot_run_child "${cmd[@]}" || rc=$?
-  echo "snakebot-slurm: $(date -u +%FT%TZ) report exited with $rc"
+  if [ -n "$_snakebot_signalled" ]; then
+    echo "snakebot-slurm: SIG$_snakebot_signalled came before the report started; not starting it"
+    rc=1
+  else
+    echo "snakebot-slurm: ${cmd[*]}"
+    SNAKEBOT_LAUNCHER=$launcher _snakebot_run_child "${cmd[@]}" || rc=$?
+    echo "snakebot-slurm: $(date -u +%FT%TZ) report exited with $rc"
+  fi
   if [ "$rc" -ne 0 ] && [ -n "$_snakebot_signalled" ]; then
     left=${_snakebot_left_at_signal:-}
     if [ -n "$left" ] && [ "$left" -le "${SNAKEBOT_REPORT_MARGIN:-600}" ]; then

@@ -23,6 +23,8 @@ set -uo pipefail
 export SNAKEBOT_HOME=${SNAKEBOT_HOME:-${SLURM_SUBMIT_DIR:-$PWD}}
 # shellcheck source=slurm/lib.sh
 source "$SNAKEBOT_HOME/slurm/lib.sh" || { echo "report.sbatch: no $SNAKEBOT_HOME/slurm/lib.sh; set SNAKEBOT_HOME" >&2; exit 2; }
+# From here on a signal (preemption, the time limit) is passed to the run, not lost.
+snakebot_trap_signals
 dir=${1:?usage: sbatch slurm/report.sbatch DIR [report options]}
 shift
 snakebot_slurm_report "$dir" "$@"
