@@ -5,6 +5,7 @@
 #include <deque>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "common/envelope.hpp"
 #include "common/errors.hpp"
@@ -13,14 +14,16 @@
 
 namespace snakebot {
 
-Dispatcher::Dispatcher(Transport& transport, DispatchOptions options)
+Dispatcher::Dispatcher(Transport& transport, DispatchOptions options, DispatchClock clock)
     : transport_(transport),
       options_(options),
+      clock_(std::move(clock)),
       usage_(static_cast<std::size_t>(std::max(transport.size(), 0))) {
   if (transport_.rank() != 0)
     throw RuntimeFailure("the dispatcher runs on rank 0, not on rank " +
                          std::to_string(transport_.rank()));
   if (transport_.size() < 2) throw RuntimeFailure("the dispatcher needs at least one worker rank");
+  if (!clock_) clock_ = std::chrono::steady_clock::now;
 }
 
 Dispatcher::~Dispatcher() {
@@ -68,7 +71,7 @@ DispatchResult Dispatcher::run(const std::vector<std::string>& requests) {
     if (!transport_.send(rank, static_cast<int>(MessageTag::Job), seal(id, requests[next])))
       throw RuntimeFailure("sending a job to worker rank " + std::to_string(rank) + " failed");
     Queue& q = queues[static_cast<std::size_t>(rank)];
-    if (q.jobs.empty()) q.started = Clock::now();
+    if (q.jobs.empty()) q.started = clock_();
     q.jobs.push_back(InFlight{next, id});
     ++next;
     ++running;
@@ -95,7 +98,7 @@ DispatchResult Dispatcher::run(const std::vector<std::string>& requests) {
   };
   // A worker busy on one job for longer than the reply timeout has died or hangs.
   const auto check_deadlines = [&] {
-    const auto now = Clock::now();
+    const auto now = clock_();
     for (int rank = 1; rank < size; ++rank) {
       const Queue& q = queues[static_cast<std::size_t>(rank)];
       if (!q.jobs.empty() &&
@@ -131,7 +134,7 @@ DispatchResult Dispatcher::run(const std::vector<std::string>& requests) {
   };
   const auto report_stop_wait = [&] {
     if (!stop_requested() || running == 0 || reported_late) return;
-    const auto now = Clock::now();
+    const auto now = clock_();
     if (!reported_start) {
       reported_start = true;
       stop_seen = now;
@@ -187,7 +190,7 @@ DispatchResult Dispatcher::run(const std::vector<std::string>& requests) {
       ++done;
     }
     q.jobs.pop_front();
-    q.started = Clock::now();
+    q.started = clock_();
     --running;
     feed(m->source);
     // Other workers' replies may keep coming while one of them is silent.

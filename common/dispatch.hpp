@@ -6,7 +6,9 @@
 // BatchEvaluator on top of it (trial jobs encoded and results decoded by common/protocol.hpp).
 #pragma once
 
+#include <chrono>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +34,10 @@ struct DispatchOptions {
   JobAhead job_ahead = JobAhead::UntilTail;
 };
 
+// The time the dispatcher's reply timeout and stop-wait reports are measured with: a steady
+// clock's now(). Production uses std::chrono::steady_clock::now; tests drive a clock of their own.
+using DispatchClock = std::function<std::chrono::steady_clock::time_point()>;
+
 struct DispatchResult {
   BatchOutcome outcome = BatchOutcome::Complete;
   std::vector<std::string> replies;  // replies[i] answers requests[i]; all filled when Complete
@@ -42,8 +48,10 @@ struct DispatchResult {
 // wrong tag, source or job id (a worker answers its jobs in the order it got them).
 class Dispatcher {
  public:
-  // RuntimeFailure unless `transport` is rank 0 of at least two ranks.
-  Dispatcher(Transport& transport, DispatchOptions options);
+  // RuntimeFailure unless `transport` is rank 0 of at least two ranks. `clock` times the reply
+  // timeout and the stop-wait reports (the receive slices still wait in real time).
+  Dispatcher(Transport& transport, DispatchOptions options,
+             DispatchClock clock = std::chrono::steady_clock::now);
   // Tells every worker to exit (see shutdown()).
   ~Dispatcher();
   Dispatcher(const Dispatcher&) = delete;
@@ -65,6 +73,7 @@ class Dispatcher {
  private:
   Transport& transport_;
   DispatchOptions options_;
+  DispatchClock clock_;
   std::uint64_t next_id_ = 0;  // job ids are unique over the dispatcher's life
   bool shut_down_ = false;
   StopWaitListener stop_wait_;

@@ -7,10 +7,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <condition_variable>
 #include <future>
 #include <mutex>
 #include <string>
-#include <thread>
 
 #include "common/envelope.hpp"
 #include "common/errors.hpp"
@@ -23,7 +24,54 @@ namespace snakebot {
 namespace {
 
 using snakebot::testing::MemoryNetwork;
+using std::chrono::milliseconds;
 using ::testing::HasSubstr;
+
+// How long a test waits for the dispatcher thread to do what it must (a failure past this).
+constexpr milliseconds kPatience{10000};
+
+// A DispatchClock the test moves by hand, so that a timeout is a matter of the test's steps,
+// not of the machine's speed. The dispatcher reads it when it sends a job to an idle worker,
+// takes a reply, checks its deadlines (each receive slice, 0.1 s of real time at most) and
+// reports a stop wait: with no message waiting for it, its first reading after a move is a
+// deadline check or a stop-wait report at the new time.
+class ManualClock {
+ public:
+  DispatchClock source() {
+    return [this] {
+      std::lock_guard lock(m_);
+      read_ = true;
+      was_read_.notify_all();
+      return now_;
+    };
+  }
+  // Moves the time on by `by` (0: only forgets the readings so far, for read_since_move()).
+  void move(milliseconds by) {
+    std::lock_guard lock(m_);
+    now_ += by;
+    read_ = false;
+  }
+  // Waits until the dispatcher has read the time since the last move() (kPatience at most).
+  [[nodiscard]] bool read_since_move() {
+    std::unique_lock lock(m_);
+    return was_read_.wait_for(lock, kPatience, [&] { return read_; });
+  }
+
+ private:
+  std::mutex m_;
+  std::condition_variable was_read_;
+  std::chrono::steady_clock::time_point now_{};
+  bool read_ = true;
+};
+
+// Waits until the dispatcher (rank 0 of `net`) has taken every message sent to it and read the
+// clock since (its first reading after taking a reply is the reply's time): every reply sent so
+// far counts from the clock's present time.
+[[nodiscard]] bool settled(MemoryNetwork& net, ManualClock& clock) {
+  if (!net.wait_until_drained(0, kPatience)) return false;
+  clock.move(milliseconds(0));
+  return clock.read_since_move();
+}
 
 std::vector<std::string> numbers(int from, int count) {
   std::vector<std::string> r;
@@ -134,7 +182,8 @@ TEST(Dispatcher, KeepsWhatEachWorkerLastReportedOfItsUsage) {
 
 TEST(Dispatcher, ASilentWorkerIsARuntimeFailureNamingItsRank) {
   MemoryNetwork net(3);
-  Dispatcher d(net.endpoint(0), DispatchOptions{100, 0.5, JobAhead::None});
+  ManualClock clock;
+  Dispatcher d(net.endpoint(0), DispatchOptions{100, 0.5, JobAhead::None}, clock.source());
   auto batch = std::async(std::launch::async, [&] { return d.run(numbers(0, 4)); });
   // Rank 2 keeps answering; rank 1 never does.
   job_at(net.endpoint(1));
@@ -142,6 +191,13 @@ TEST(Dispatcher, ASilentWorkerIsARuntimeFailureNamingItsRank) {
     const Envelope j = job_at(net.endpoint(2));
     reply(net.endpoint(2), j, square(j));
   }
+  // 0.4 s on, rank 1 is still within its time: a deadline check passes, and the next one too.
+  ASSERT_TRUE(settled(net, clock));
+  clock.move(milliseconds(400));
+  ASSERT_TRUE(clock.read_since_move());
+  ASSERT_TRUE(settled(net, clock));
+  EXPECT_EQ(batch.wait_for(milliseconds(0)), std::future_status::timeout);
+  clock.move(milliseconds(200));
   try {
     batch.get();
     ADD_FAILURE() << "no failure";
@@ -247,27 +303,39 @@ TEST(Dispatcher, AStopRequestSendsNoNewJobButWaitsForTheRunningOnes) {
 // StopWait::kReport naming those still silent (a dead worker never answers).
 TEST(Dispatcher, AStopThatWaitsNamesTheRanksStillOutAtOnceAndAgainLater) {
   MemoryNetwork net(3);
-  Dispatcher d(net.endpoint(0), DispatchOptions{100, 60});
+  ManualClock clock;
+  Dispatcher d(net.endpoint(0), DispatchOptions{100, 60}, clock.source());
   std::mutex m;
+  std::condition_variable changed;
   std::vector<StopWait> told;
   d.set_stop_wait_listener([&](const StopWait& w) {
     std::lock_guard lock(m);
     told.push_back(w);
+    changed.notify_all();
   });
+  const auto reports = [&](std::size_t n) {
+    std::unique_lock lock(m);
+    return changed.wait_for(lock, kPatience, [&] { return told.size() >= n; });
+  };
   request_stop();
   auto batch = std::async(std::launch::async, [&] { return d.run(numbers(0, 10)); });
   const Envelope first = job_at(net.endpoint(1));
   const Envelope second = job_at(net.endpoint(2));
+  ASSERT_TRUE(reports(1));
   reply(net.endpoint(1), first, square(first));
-  // Rank 2 stays silent past the second report, then answers.
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
-  while (std::chrono::steady_clock::now() < deadline) {
-    {
-      std::lock_guard lock(m);
-      if (told.size() == 2) break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  ASSERT_TRUE(settled(net, clock));
+  // Just short of StopWait::kReport nothing more is said; at kReport, rank 2 (silent) is named.
+  // Each turn of the dispatcher's loop reads the time for the report, then for the deadlines:
+  // two readings after the move include a report check at the new time.
+  clock.move(milliseconds(static_cast<long>(StopWait::kReport * 1000)) - milliseconds(1));
+  ASSERT_TRUE(settled(net, clock));
+  ASSERT_TRUE(settled(net, clock));
+  {
+    std::lock_guard lock(m);
+    EXPECT_EQ(told.size(), 1u);
   }
+  clock.move(milliseconds(1));
+  ASSERT_TRUE(reports(2));
   reply(net.endpoint(2), second, square(second));
   const DispatchResult r = batch.get();
   clear_stop_request();
@@ -308,14 +376,15 @@ TEST(DispatcherJobAhead, KeepsAJobQueuedOnEveryWorkerUntilTheTailThenFeedsOnlyId
   reply(w2, j4, square(j4));
   const Envelope j6 = job_at(w2);
   EXPECT_EQ(j4.payload + j5.payload + j6.payload, "456");
-  // One job left, two workers: rank 2, still running job 6, gets nothing more.
+  // One job left, two workers: rank 2, still running job 6, gets nothing more; job 7 goes to the
+  // first worker with nothing to do.
   reply(w2, j5, square(j5));
-  EXPECT_FALSE(w2.receive(200).has_value()) << "job 7 was queued behind job 6";
-  // Job 7 goes to the first worker with nothing to do.
   reply(w1, j0, square(j0));
   reply(w1, j2, square(j2));
   const Envelope j7 = job_at(w1);
   EXPECT_EQ(j7.payload, "7");
+  // Job 7 went out after the dispatcher took rank 2's reply (replies are taken in order).
+  EXPECT_FALSE(w2.receive(0).has_value()) << "job 7 was queued behind job 6";
   reply(w1, j7, square(j7));
   reply(w2, j6, square(j6));
   const DispatchResult r = batch.get();
@@ -348,27 +417,41 @@ TEST(DispatcherJobAhead, AlwaysQueuesTheLastJobsToo) {
 }
 
 // One worker gets both jobs at once; the second may run from the first reply on, so its reply
-// timeout counts from there: 0.6 s per job is within a 1 s timeout though the batch takes 1.2 s.
+// timeout counts from there: 0.6 s per job is within a 1 s timeout though the batch takes 1.2 s,
+// and the third job (sent at 0.6 s) times out 1 s after the second reply, not after its sending.
 TEST(DispatcherJobAhead, AQueuedJobsReplyTimeoutCountsFromThePreviousReply) {
   MemoryNetwork net(2);
-  Dispatcher d(net.endpoint(0), DispatchOptions{100, 1.0, JobAhead::UntilTail});
+  ManualClock clock;
+  Dispatcher d(net.endpoint(0), DispatchOptions{100, 1.0, JobAhead::UntilTail}, clock.source());
   auto batch = std::async(std::launch::async, [&] { return d.run(numbers(2, 3)); });
   Transport& w = net.endpoint(1);
   const Envelope a = job_at(w);
   const Envelope b = job_at(w);
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  // t = 0.6 s: a deadline check passes (job 0 has run 0.6 s).
+  clock.move(milliseconds(600));
+  ASSERT_TRUE(clock.read_since_move());
   reply(w, a, square(a));
   const Envelope c = job_at(w);
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  EXPECT_EQ(c.payload, "4");
+  // t = 1.2 s: job 1 was sent 1.2 s ago but could start only at the reply, 0.6 s ago.
+  clock.move(milliseconds(600));
+  ASSERT_TRUE(clock.read_since_move());
+  ASSERT_TRUE(settled(net, clock)) << "the dispatcher stopped at t = 1.2 s";
   reply(w, b, square(b));
-  // Job 2 (the third) is never answered: the timeout names it.
+  ASSERT_TRUE(settled(net, clock));
+  // t = 2.1 s: job 2 was sent 1.5 s ago, 0.9 s after the reply before it: still in time.
+  clock.move(milliseconds(900));
+  ASSERT_TRUE(clock.read_since_move());
+  ASSERT_TRUE(settled(net, clock)) << "the dispatcher stopped at t = 2.1 s";
+  EXPECT_EQ(batch.wait_for(milliseconds(0)), std::future_status::timeout);
+  // t = 2.3 s: job 2 (the third) is never answered: the timeout names it.
+  clock.move(milliseconds(200));
   try {
     batch.get();
     ADD_FAILURE() << "no failure";
   } catch (const RuntimeFailure& e) {
     EXPECT_THAT(e.what(), HasSubstr("worker rank 1 sent no reply for 1 s (job 2)"));
   }
-  EXPECT_EQ(c.payload, "4");
 }
 
 TEST(DispatcherJobAhead, AReplyOutOfTheOrderOfSendingIsARuntimeFailure) {

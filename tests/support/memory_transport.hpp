@@ -33,6 +33,13 @@ class MemoryNetwork {
     std::lock_guard lock(mutex_);
     endpoints_.at(static_cast<std::size_t>(rank))->muted = true;
   }
+  // Waits until `rank` has taken every message sent to it so far (at most `limit`; false if not
+  // by then). What it does with the last one may still be under way.
+  bool wait_until_drained(int rank, std::chrono::milliseconds limit) {
+    std::unique_lock lock(mutex_);
+    Endpoint& e = *endpoints_.at(static_cast<std::size_t>(rank));
+    return e.taken.wait_for(lock, limit, [&] { return e.inbox.empty(); });
+  }
   // Messages sent so far with `tag` to `dest`.
   int sent(int dest, int tag) {
     std::lock_guard lock(mutex_);
@@ -67,6 +74,7 @@ class MemoryNetwork {
         return std::nullopt;
       Message m = std::move(inbox.front());
       inbox.pop_front();
+      taken.notify_all();
       return m;
     }
 
@@ -74,6 +82,7 @@ class MemoryNetwork {
     bool muted = false;
     std::deque<Message> inbox;
     std::condition_variable ready;
+    std::condition_variable taken;  // a message left the inbox
 
    private:
     MemoryNetwork& net_;
