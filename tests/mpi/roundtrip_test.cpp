@@ -1,6 +1,7 @@
 // Under mpirun -n 2: rank 0 sends a message to rank 1, which sends it back changed; the waiting
 // side polls (MpiTransport::receive), as the master and the workers do.
 #include <gtest/gtest.h>
+#include <mpi.h>
 
 #include <chrono>
 #include <string>
@@ -36,24 +37,34 @@ TEST(MpiRoundTrip, MessageComesBackFromRankOne) {
 
 // A message far above Open MPI's eager limit (4 KB on shared memory) to a rank that is not
 // receiving yet: send() returns at once (a blocking send would wait for the receiver, and for a
-// dead one for ever), and the message arrives once the receiver looks.
+// dead one for ever), and the message arrives once the receiver looks. Rank 1 starts receiving
+// only when rank 0's send() has returned (a barrier, rank 0 entering it after the send); if that
+// has not happened within 30 s, the send waits for the receiver: rank 1 says so and receives,
+// which lets rank 0 go on, so that the test fails instead of hanging.
 TEST(MpiRoundTrip, SendingALargeMessageDoesNotWaitForTheReceiver) {
   ASSERT_EQ(g_mpi->size(), 2) << "run with exactly 2 ranks";
   snakebot::MpiTransport transport(500);
   const std::string big(256 * 1024, 'g');
+  MPI_Request barrier = MPI_REQUEST_NULL;
   if (g_mpi->rank() == 0) {
-    const auto t0 = std::chrono::steady_clock::now();
     ASSERT_TRUE(transport.send(1, 9, big));
-    const double took =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    EXPECT_LT(took, 0.5) << "send() waited for the receiver";
+    MPI_Ibarrier(MPI_COMM_WORLD, &barrier);
+    MPI_Wait(&barrier, MPI_STATUS_IGNORE);
     // Receiving drives the send; rank 1 answers once it has the whole message.
     auto ack = transport.receive(30000);
     ASSERT_TRUE(ack.has_value());
     EXPECT_EQ(std::string(ack->bytes.begin(), ack->bytes.end()), std::to_string(big.size()));
   } else {
-    std::this_thread::sleep_for(std::chrono::seconds(1));
+    MPI_Ibarrier(MPI_COMM_WORLD, &barrier);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    int passed = 0;
+    while (!passed && std::chrono::steady_clock::now() < deadline) {
+      MPI_Test(&barrier, &passed, MPI_STATUS_IGNORE);
+      if (!passed) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    EXPECT_TRUE(passed) << "rank 0's send() did not return within 30 s: it waits for the receiver";
     auto msg = transport.receive(30000);
+    if (!passed) MPI_Wait(&barrier, MPI_STATUS_IGNORE);
     ASSERT_TRUE(msg.has_value());
     EXPECT_EQ(msg->tag, 9);
     ASSERT_TRUE(transport.send(0, 10, std::to_string(msg->bytes.size())));
