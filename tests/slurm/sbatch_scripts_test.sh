@@ -45,6 +45,72 @@ stats_without_time() {
 
 rows() { [ -f "$1/stats.csv" ] && echo $(($(wc -l <"$1/stats.csv") - 1)) || echo 0; }
 
+# The snakebot process whose command line holds PATTERN (an extended regex) and, with RANK, whose
+# MPI rank is RANK (PMIX_RANK, OMPI_COMM_WORLD_RANK or SLURM_PROCID of its environment, the first
+# set); mpirun and srun, whose command lines hold it too, are not snakebot.
+snakebot_pid() {
+  local pattern=$1 rank=${2:-} pid exe r
+  for pid in $(pgrep -f -- "$pattern"); do
+    exe=$(tr '\0' '\n' <"/proc/$pid/cmdline" 2>/dev/null | head -n1)
+    [ "${exe##*/}" = snakebot ] || continue
+    if [ -n "$rank" ]; then
+      r=$(tr '\0' '\n' <"/proc/$pid/environ" 2>/dev/null |
+        awk -F= '$1 == "PMIX_RANK" {p = $2} $1 == "OMPI_COMM_WORLD_RANK" {o = $2} $1 == "SLURM_PROCID" {s = $2}
+          END {print (p != "" ? p : (o != "" ? o : s))}')
+      [ "$r" = "$rank" ] || continue
+    fi
+    echo "$pid"
+    return 0
+  done
+  return 1
+}
+# Whether process PID is stopped (SIGSTOP), and whether signal SIG is pending for it.
+stopped() { [ "$(sed 's/.*) \([A-Z]\).*/\1/' "/proc/$1/stat" 2>/dev/null)" = T ]; }
+pending() {
+  local mask field
+  for field in ShdPnd SigPnd; do
+    mask=$(awk -v f="$field:" '$1 == f {print $2}' "/proc/$1/status" 2>/dev/null)
+    [ -n "$mask" ] && (((16#$mask >> ($2 - 1)) & 1)) && return 0
+  done
+  return 1
+}
+# Whether signal SIG has reached the frozen process PID: pending for it, or Slurm continued it
+# (as it does with a signal that ends a job).
+reached() { pending "$1" "$2" || ! stopped "$1"; }
+# frozen_signal PID SIG WHAT CMD...: freezes process PID (SIGSTOP), so that it cannot end before
+# its signal; runs CMD (which checks the target, then signals the job); waits until SIG has
+# reached PID, then lets it go on (SIGCONT). So the signal certainly comes mid-run. Fails naming
+# WHAT (returns 1) when a step does not happen.
+frozen_signal() {
+  local pid=$1 sig=$2 what=$3 rc=0
+  shift 3
+  kill -STOP "$pid" || { fail "$what: process $pid is gone before the signal"; return 1; }
+  _slurm_until 10 stopped "$pid" || { fail "$what: process $pid did not stop"; kill -CONT "$pid"; return 1; }
+  "$@" || rc=1
+  if [ "$rc" -eq 0 ] && ! _slurm_until 30 reached "$pid" "$sig"; then
+    fail "$what: signal $sig did not reach process $pid within 30 s"
+    rc=1
+  fi
+  local how="continued by Slurm"
+  pending "$pid" "$sig" && how="pending"
+  kill -CONT "$pid" 2>/dev/null
+  [ "$rc" -ne 0 ] || echo "$what: process $pid frozen until signal $sig reached it ($how)"
+  return "$rc"
+}
+# mid_run_then DIR CMD...: CMD, if the run in DIR is going with at least two generations left.
+mid_run_then() {
+  local dir=$1
+  shift
+  [ "$(snakebot_run_status "$dir")" = running ] && [ "$(rows "$dir")" -lt $(($(rows ref) - 1)) ] && "$@"
+}
+later_than() { [ "$(date +%s)" -gt "$1" ]; }
+# Waits until the wall clock's second is later than now's.
+next_second() {
+  local now
+  now=$(date +%s)
+  _slurm_until 5 later_than "$now"
+}
+
 # The uninterrupted reference, without Slurm.
 "$SNAKEBOT" evolve --config "$run_config" --out ref --seed 7 "${run_args[@]}" >/dev/null || fail "reference run failed"
 
@@ -60,7 +126,20 @@ preempt_and_resume() {
     scancel "$id"
     return
   fi
-  if [ "$launcher" = srun ]; then scancel -s TERM "$id"; else scancel -b -s USR1 "$id"; fi
+  # The master (rank 0) is frozen from generation 3 until the signal has reached it: the run
+  # cannot end first. It must still be running then, with generations left.
+  local master sig=10 signal_cmd=(scancel -b -s USR1 "$id")
+  if [ "$launcher" = srun ]; then sig=15 signal_cmd=(scancel -s TERM "$id"); fi
+  if ! master=$(snakebot_pid "--out $scratch/$name( |\$)" 0); then
+    fail "$name: no master process of the run found"
+    scancel "$id"
+    return
+  fi
+  if ! frozen_signal "$master" "$sig" "$name" mid_run_then "$scratch/$name" "${signal_cmd[@]}"; then
+    fail "$name: the run was not going with generations left when frozen (status '$(snakebot_run_status "$scratch/$name")', $(rows "$scratch/$name") of $(rows ref) generations), or the signal failed"
+    scancel "$id"
+    return
+  fi
   # The job requeues itself: it comes back PENDING with Restarts=1; Slurm would hold it ~120 s.
   if ! _slurm_until 30 bash -c "[ \"\$(scontrol show job $id | grep -o 'Restarts=[0-9]*')\" = Restarts=1 ] && scontrol show job $id | grep -q 'JobState=PENDING'"; then
     fail "$name: job $id did not requeue itself ($(slurm_job_field "$id" JobState)); log: $(cat "$log")"
@@ -72,7 +151,7 @@ preempt_and_resume() {
   # Slurm would hold the requeued job ~120 s. Starting it at once within the same second as the
   # requeue fails ("Job credential revoked": slurmd compares credential times in whole seconds),
   # so the shortcut waits for the next second.
-  sleep 1.5
+  next_second
   scontrol update JobId="$id" StartTime=now
   state=$(slurm_wait_job "$id" 40) || fail "$name: job $id still $state 40 s after the requeue"
   [ "$state" = COMPLETED ] || fail "$name: job $id ended $state; slurmctld: $(grep "JobId=$id\b" "$scratch/cluster/log/slurmctld.log")"
@@ -141,11 +220,14 @@ echo "submit.sh: bad input exits 2 with a message and makes no folder ($((SECOND
 # E. report.sbatch preempted by USR1 to its batch shell: it requeues itself and the rerun finishes.
 rlog="$scratch/report-requeue.out"
 rid=$(sbatch --parsable --output="$rlog" "$root/slurm/report.sbatch" "$scratch/exp" --robustness 40)
-if _slurm_until 30 grep -q "snakebot-slurm: .*report $scratch/exp" "$rlog"; then
-  sleep 1
-  scancel -b -s USR1 "$rid"
+# The report process is frozen from its start until the USR1 passed on by the batch shell has
+# reached it: it cannot finish first.
+report_pid=""
+if _slurm_until 30 snakebot_pid "report $scratch/exp --robustness 40" &&
+  report_pid=$(snakebot_pid "report $scratch/exp --robustness 40") &&
+  frozen_signal "$report_pid" 10 "report" scancel -b -s USR1 "$rid"; then
   if _slurm_until 30 bash -c "scontrol show job $rid | grep -q 'Restarts=1' && scontrol show job $rid | grep -q 'JobState=PENDING'"; then
-    sleep 1.5
+    next_second
     scontrol update JobId="$rid" StartTime=now
     state=$(slurm_wait_job "$rid" 120) || fail "report job $rid still $state 120 s after its requeue"
     [ "$state" = COMPLETED ] || fail "report job $rid ended $state after its requeue: $(cat "$rlog")"
@@ -157,7 +239,7 @@ if _slurm_until 30 grep -q "snakebot-slurm: .*report $scratch/exp" "$rlog"; then
     scancel "$rid"
   fi
 else
-  fail "report job $rid did not start: $(cat "$rlog" 2>/dev/null)"
+  fail "report job $rid: its report was not frozen and signalled (pid '${report_pid}'): $(cat "$rlog" 2>/dev/null)"
   scancel "$rid"
 fi
 
