@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -108,25 +109,113 @@ TableReader::TableReader(const toml::table& table, std::string source, std::stri
       source_(std::move(source)),
       prefix_(std::move(prefix)),
       root_effective_(std::make_shared<toml::table>()),
+      all_read_(std::make_shared<std::vector<std::string>>()),
       effective_(root_effective_.get()) {}
 
 std::string TableReader::full_key(std::string_view key) const {
   return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key);
 }
 
+namespace {
+// A value given on the command line (apply_override) carries "--set ..." as its source.
+bool from_override(const toml::node& n) {
+  return n.source().path && n.source().path->rfind("--set ", 0) == 0;
+}
+
+// The node that locates `n` in messages: `n`, or for a table that apply_override created (it has
+// no source), its first value that has one.
+const toml::node* located_node(const toml::node* n) {
+  if (n == nullptr || n->source().path || !n->is_table()) return n;
+  for (const auto& [k, v] : *n->as_table())
+    if (const toml::node* inner = located_node(&v); inner != nullptr && inner->source().path)
+      return inner;
+  return n;
+}
+
+// The dotted path below `t` of its only value, if it holds exactly one ("gravity_m_s2").
+std::optional<std::string> only_leaf(const toml::table& t) {
+  if (t.size() != 1) return std::nullopt;
+  for (auto&& [k, v] : t) {
+    const toml::table* sub = v.as_table();
+    if (sub == nullptr) return std::string(k.str());
+    const auto below = only_leaf(*sub);
+    if (!below) return std::nullopt;
+    return std::string(k.str()) + "." + *below;
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+std::string located_node_message(const toml::node* n, const std::string& source,
+                                 const std::string& what) {
+  n = located_node(n);
+  if (n != nullptr && from_override(*n)) return *n->source().path + ": " + what;
+  return located(source, n != nullptr ? line_of(*n) : 0, what);
+}
+
+bool set_by_override(const toml::node& n) {
+  return from_override(*located_node(&n));
+}
+
 std::string TableReader::where(const toml::node* n, const std::string& what) const {
-  // A value given on the command line (apply_override) carries "--set ..." as its source.
-  if (n != nullptr && n->source().path && n->source().path->rfind("--set ", 0) == 0)
-    return *n->source().path + ": " + what;
-  return located(source_, n != nullptr ? line_of(*n) : 0, what);
+  return located_node_message(n, source_, what);
 }
 
 void TableReader::fail(std::string_view key, const std::string& what) const {
   throw InputError(where(table_->get(key), "key \"" + excerpt(full_key(key)) + "\" " + what));
 }
 
+ValueOrigin TableReader::origin(std::string_view key) const {
+  const toml::node* n = table_->get(key);
+  if (n == nullptr) return ValueOrigin::Default;
+  return from_override(*n) ? ValueOrigin::Override : ValueOrigin::File;
+}
+
+void TableReader::fail_keys(std::initializer_list<std::string_view> keys, const std::string& what,
+                            const std::string& fix) const {
+  // The message is located where the user most likely just wrote: an override, else the file.
+  const toml::node* at = nullptr;
+  for (const ValueOrigin wanted : {ValueOrigin::Override, ValueOrigin::File})
+    for (const std::string_view k : keys)
+      if (at == nullptr && origin(k) == wanted) at = table_->get(k);
+  std::string values;
+  for (const std::string_view k : keys) {
+    std::string value = "?";
+    if (const toml::node* v = effective_->get(k)) {
+      if (const auto d = v->value_exact<double>()) {
+        value = format_double(*d);
+      } else {
+        std::ostringstream os;
+        v->visit([&](const auto& node) { os << toml::toml_formatter(node); });
+        value = os.str();
+      }
+    }
+    std::string from = "default";
+    if (origin(k) == ValueOrigin::Override) from = "--set";
+    if (origin(k) == ValueOrigin::File)
+      from = source_ + ":" + std::to_string(line_of(*table_->get(k)));
+    values += (values.empty() ? "" : ", ") + full_key(k) + " = " + value + " (" + from + ")";
+  }
+  throw InputError(where(at, what + ": " + values + "; " + fix));
+}
+
+std::string TableReader::fix_by_setting(std::string_view key, const std::string& value) const {
+  const std::string set = "--set " + full_key(key) + "=" + value;
+  switch (origin(key)) {
+    case ValueOrigin::Default:
+      return "add " + set;
+    case ValueOrigin::Override:
+      return "give " + set + " instead";
+    case ValueOrigin::File:
+      break;
+  }
+  return "set " + full_key(key) + " = " + value + " (" + source_ + ":" +
+         std::to_string(line_of(*table_->get(key))) + ") or add " + set;
+}
+
 const toml::node* TableReader::find(std::string_view key) {
   read_.emplace_back(key);
+  all_read_->push_back(full_key(key));
   return table_->get(key);
 }
 
@@ -199,6 +288,7 @@ TableReader TableReader::sub(std::string_view key) {
   TableReader child(n != nullptr ? *n->as_table() : kEmpty, source_, full_key(key));
   if (!effective_->contains(key)) effective_->insert(std::string(key), toml::table{});
   child.root_effective_ = root_effective_;
+  child.all_read_ = all_read_;
   child.effective_ = effective_->get(key)->as_table();
   return child;
 }
@@ -268,18 +358,46 @@ std::map<std::string, std::string> flatten_toml(const toml::table& table) {
 
 void TableReader::finish() const {
   for (const auto& [k, node] : *table_) {
-    if (std::find(read_.begin(), read_.end(), k.str()) == read_.end()) {
-      // Every known key of this table was asked for (with its default), so read_ lists them.
-      std::vector<std::string> known;
-      for (const std::string& r : read_)
-        if (std::find(known.begin(), known.end(), r) == known.end()) known.push_back(r);
+    if (std::find(read_.begin(), read_.end(), k.str()) != read_.end()) continue;
+    // Every known key of this table was asked for (with its default), so read_ lists them.
+    std::vector<std::string> known;
+    for (const std::string& r : read_)
+      if (std::find(known.begin(), known.end(), r) == known.end()) known.push_back(r);
+    const std::string name = excerpt(full_key(k.str()));
+    const toml::table* unknown_table = node.as_table();
+    if (unknown_table == nullptr) {
       std::string hint;
       if (const auto near = closest_name(k.str(), known))
         hint = "; did you mean \"" + full_key(*near) + "\"?";
       else if (!known.empty())
         hint = " (the keys here are " + join_keys(known) + ")";
-      throw InputError(where(&node, "unknown key \"" + excerpt(full_key(k.str())) + "\"" + hint));
+      throw InputError(where(&node, "unknown key \"" + name + "\"" + hint));
     }
+    // An unknown table: a misspelt table name ("phys", "GP"), or a key put in the wrong table.
+    // The suggestion is the whole key when the table holds one value, as a --set gives it.
+    const std::optional<std::string> leaf = only_leaf(*unknown_table);
+    std::optional<std::string> suggestion;
+    if (const auto near = closest_name(k.str(), known)) {
+      suggestion = leaf ? "\"" + full_key(*near) + "." + *leaf + "\"" : "[" + full_key(*near) + "]";
+    } else if (leaf) {
+      // The same key under another table: "phyiscs_x.gravity_m_s2" -> "physics.gravity_m_s2".
+      const std::string scope = prefix_.empty() ? std::string() : prefix_ + ".";
+      for (const std::string& r : *all_read_) {
+        const bool here = r.rfind(scope, 0) == 0;
+        const std::string tail = "." + *leaf;
+        if (here && r.size() > tail.size() &&
+            r.compare(r.size() - tail.size(), tail.size(), tail) == 0) {
+          suggestion = "\"" + r + "\"";
+          break;
+        }
+      }
+    }
+    std::string hint;
+    if (suggestion)
+      hint = "; did you mean " + *suggestion + "?";
+    else if (!known.empty())
+      hint = " (the keys here are " + join_keys(known) + ")";
+    throw InputError(where(&node, "unknown table \"" + name + "\"" + hint));
   }
 }
 

@@ -28,6 +28,14 @@ toml::table parse_toml_text(std::string_view text, const std::string& source);
 // table, creating sub-tables as needed. Errors name the override.
 void apply_override(toml::table& table, std::string_view assignment);
 
+// "SOURCE:LINE: what" for the node `n` of a file read as `source`, or "--set KEY=VALUE: what" for
+// a value apply_override set (a table it created is located by its first value that has a source).
+std::string located_node_message(const toml::node* n, const std::string& source,
+                                 const std::string& what);
+
+// Whether apply_override set `n` (a table it created: its first value that has a source).
+bool set_by_override(const toml::node& n);
+
 // TOML text of a table of scalars and sub-tables (arrays as toml++ prints them), with every
 // float in the shortest form that reads back bit-identical ("0.55", not "0.55000000000000004").
 std::string format_toml(const toml::table& table);
@@ -35,6 +43,10 @@ std::string format_toml(const toml::table& table);
 // Every leaf of `table` as "dotted.key" -> its value's TOML text (arrays whole), for comparing two
 // configs key by key.
 std::map<std::string, std::string> flatten_toml(const toml::table& table);
+
+// Where a value a TableReader read came from, by precedence: a --set override beats the file,
+// the file beats the default.
+enum class ValueOrigin : std::uint8_t { Default, File, Override };
 
 class TableReader {
  public:
@@ -76,6 +88,20 @@ class TableReader {
 
   [[noreturn]] void fail(std::string_view key, const std::string& what) const;
 
+  // Where the value of `key` (of this table) came from.
+  ValueOrigin origin(std::string_view key) const;
+
+  // Throws an InputError on a rule between keys of this table, each read already: located at the
+  // value of most precedence (--set, then the file), "what: KEY = V (--set), KEY = V (FILE:LINE),
+  // KEY = V (default); fix".
+  [[noreturn]] void fail_keys(std::initializer_list<std::string_view> keys, const std::string& what,
+                              const std::string& fix) const;
+
+  // How to give `key` the TOML value `value`, for a fix: "add --set gp.elitism=3" (its value was
+  // the default), "give --set gp.elitism=3" (it came from --set), or "set gp.elitism = 3
+  // (FILE:LINE) or add --set gp.elitism=3" (from the file).
+  std::string fix_by_setting(std::string_view key, const std::string& value) const;
+
  private:
   const toml::node* find(std::string_view key);
   // "file:line: what", or "--set key=value: what" for a value from the command line.
@@ -87,7 +113,9 @@ class TableReader {
   std::string prefix_;
   std::vector<std::string> read_;
   std::shared_ptr<toml::table> root_effective_;  // shared by a reader and its sub-readers
-  toml::table* effective_;                       // this reader's table inside it
+  // Every dotted key asked for by this reader and its sub-readers, for suggestions.
+  std::shared_ptr<std::vector<std::string>> all_read_;
+  toml::table* effective_;  // this reader's table inside it
 };
 
 }  // namespace snakebot

@@ -1,6 +1,7 @@
 #include "common/suggest.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <numeric>
 
 namespace snakebot {
@@ -23,6 +24,14 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 std::optional<std::string> closest_name(std::string_view word,
                                         const std::vector<std::string>& candidates) {
+  const auto lower = [](std::string_view s) {
+    std::string out(s);
+    for (char& c : out)
+      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+  };
+  for (const std::string& c : candidates)
+    if (lower(c) == lower(word)) return c;
   const std::size_t limit = word.size() < 3 ? 0 : word.size() < 6 ? 1 : 2;
   std::optional<std::string> best;
   std::size_t best_distance = limit + 1;
@@ -33,7 +42,15 @@ std::optional<std::string> closest_name(std::string_view word,
       best = c;
     }
   }
-  return best;
+  if (best || word.size() < 3) return best;
+  // An abbreviation, if only one candidate has it as its beginning.
+  std::optional<std::string> extended;
+  for (const std::string& c : candidates) {
+    if (c.size() <= word.size() || c.compare(0, word.size(), word) != 0) continue;
+    if (extended) return std::nullopt;
+    extended = c;
+  }
+  return extended;
 }
 
 }  // namespace snakebot

@@ -11,8 +11,10 @@ namespace snakebot {
 // Levenshtein distance (insertions, deletions, substitutions; case-sensitive) of a and b.
 std::size_t edit_distance(std::string_view a, std::string_view b);
 
-// The candidate nearest to `word`, if it is near enough to be a likely misspelling: at most 2
-// edits (1 for words of 3-5 characters, none for shorter ones). Ties go to the first candidate.
+// The candidate nearest to `word`, if it is near enough to be a likely misspelling: one that
+// differs only in case ("GP" for "gp"); else at most 2 edits (1 for words of 3-5 characters, none
+// for shorter ones), ties to the first candidate; else the only candidate that `word` of 3 or
+// more characters begins ("phys" for "physics").
 std::optional<std::string> closest_name(std::string_view word,
                                         const std::vector<std::string>& candidates);
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include "common/parse_number.hpp"
+
 namespace snakebot {
 
 TreeLimits gt_tree_bound(const TreeLimits& seed, int control_depth, GtConstruction construction) {
@@ -42,15 +44,26 @@ GpDef read_gp_def(TableReader& t) {
   d.tournament_size = count("tournament_size", d.tournament_size, 1, 64);
   d.elitism = count("elitism", d.elitism, 0, 100000);
   if (d.elitism >= d.population_size)
-    t.fail("elitism", "= " + std::to_string(d.elitism) + " must be below gp.population_size = " +
-                          std::to_string(d.population_size));
+    t.fail_keys({"elitism", "population_size"}, "gp.elitism must be below gp.population_size",
+                t.origin("population_size") < t.origin("elitism")
+                    ? t.fix_by_setting("population_size", std::to_string(d.elitism + 1))
+                    : t.fix_by_setting("elitism", std::to_string(d.population_size - 1)));
 
   d.selection_ratio = t.real("selection_ratio", d.selection_ratio, 0.0, 1.0);
   d.reproduction_ratio = t.real("reproduction_ratio", d.reproduction_ratio, 0.0, 1.0);
-  if (std::abs(d.selection_ratio + d.reproduction_ratio - 1.0) > 1e-9)
-    t.fail("reproduction_ratio",
-           "+ gp.selection_ratio must be 1 (the two ways of making an offspring), not " +
-               std::to_string(d.selection_ratio + d.reproduction_ratio));
+  if (std::abs(d.selection_ratio + d.reproduction_ratio - 1.0) > 1e-9) {
+    // The value given with less precedence (the default, or the file under a --set) is the one
+    // to change; reproduction_ratio when both came alike.
+    const bool change_selection = t.origin("selection_ratio") < t.origin("reproduction_ratio");
+    t.fail_keys(
+        {"selection_ratio", "reproduction_ratio"},
+        "gp.selection_ratio + gp.reproduction_ratio must be 1 (the two ways of making an "
+        "offspring), not " +
+            format_double(d.selection_ratio + d.reproduction_ratio),
+        change_selection
+            ? t.fix_by_setting("selection_ratio", format_double(1.0 - d.reproduction_ratio))
+            : t.fix_by_setting("reproduction_ratio", format_double(1.0 - d.selection_ratio)));
+  }
   d.mutation_rate = t.real("mutation_rate", d.mutation_rate, 0.0, 1.0);
 
   constexpr TreeLimits kMost = kLargestTreeLimits;
@@ -89,8 +102,10 @@ GpDef read_gp_def(TableReader& t) {
 
   d.pool_size = count("pool_size", d.pool_size, 1, 100000);
   if (d.pool_size > d.population_size)
-    t.fail("pool_size", "= " + std::to_string(d.pool_size) +
-                            " exceeds gp.population_size = " + std::to_string(d.population_size));
+    t.fail_keys({"pool_size", "population_size"}, "gp.pool_size must not exceed gp.population_size",
+                t.origin("population_size") < t.origin("pool_size")
+                    ? t.fix_by_setting("population_size", std::to_string(d.pool_size))
+                    : t.fix_by_setting("pool_size", std::to_string(d.population_size)));
   d.gt_construction =
       t.choice("gt_construction", d.gt_construction,
                {{"preserving", GtConstruction::Preserving}, {"literal", GtConstruction::Literal}});

@@ -110,6 +110,78 @@ TEST(ConfigReader, ErrorsInOverridesNameTheOverride) {
             "--set gp.bogus=1: unknown key \"gp.bogus\" (the keys here are size, rate)");
 }
 
+// A root with the tables of a small run config, each asked for its keys, as read_run_config does.
+void read_tables(TableReader& root) {
+  TableReader physics = root.sub("physics");
+  physics.real("gravity_m_s2", 9.81, 0, 100);
+  physics.finish();
+  TableReader gp = root.sub("gp");
+  gp.integer("population_size", 200, 2, 1000);
+  gp.finish();
+}
+
+TEST(ConfigReader, AnUnknownTableFromASetNamesTheSetAndTheKeyMeant) {
+  toml::table t = parse_toml_text("[gp]\npopulation_size = 10\n", "base.toml");
+  apply_override(t, "phys.gravity_m_s2=1");
+  TableReader root(t, "base.toml");
+  read_tables(root);
+  // Blamed on the --set, not on base.toml; "phys" begins only "physics".
+  EXPECT_EQ(input_error_of([&] { root.finish(); }),
+            "--set phys.gravity_m_s2=1: unknown table \"phys\"; did you mean "
+            "\"physics.gravity_m_s2\"?");
+}
+
+TEST(ConfigReader, UnknownTablesGetSuggestionsByCaseSpellingAndKey) {
+  const auto error = [](const std::string& text, const std::string& set) {
+    toml::table t = parse_toml_text(text, "base.toml");
+    if (!set.empty()) apply_override(t, set);
+    TableReader root(t, "base.toml");
+    read_tables(root);
+    return input_error_of([&] { root.finish(); });
+  };
+  EXPECT_EQ(error("", "GP.population_size=20"),
+            "--set GP.population_size=20: unknown table \"GP\"; did you mean "
+            "\"gp.population_size\"?");
+  // A table whose name is far from every table's, holding a key that one of them has.
+  EXPECT_EQ(error("", "world.gravity_m_s2=3"),
+            "--set world.gravity_m_s2=3: unknown table \"world\"; did you mean "
+            "\"physics.gravity_m_s2\"?");
+  // In the file: the table's line, and the table to write when it holds several keys.
+  EXPECT_EQ(error("[physcs]\na = 1\nb = 2\n", ""),
+            "base.toml:1: unknown table \"physcs\"; did you mean [physics]?");
+  EXPECT_EQ(error("[zzz]\na = 1\n", ""),
+            "base.toml:1: unknown table \"zzz\" (the keys here are physics, gp)");
+}
+
+TEST(ConfigReader, ARuleBetweenKeysSaysEachValueItsOriginAndTheFix) {
+  toml::table t = parse_toml_text("[gp]\nelitism = 2\n", "base.toml");
+  apply_override(t, "gp.population_size=2");
+  TableReader root(t, "base.toml");
+  TableReader gp = root.sub("gp");
+  gp.integer("population_size", 200, 2, 1000);
+  gp.integer("elitism", 4, 0, 1000);
+  gp.real("rate", 0.5, 0, 1);
+  EXPECT_EQ(gp.origin("population_size"), ValueOrigin::Override);
+  EXPECT_EQ(gp.origin("elitism"), ValueOrigin::File);
+  EXPECT_EQ(gp.origin("rate"), ValueOrigin::Default);
+  EXPECT_EQ(gp.fix_by_setting("rate", "0.25"), "add --set gp.rate=0.25");
+  EXPECT_EQ(gp.fix_by_setting("population_size", "3"), "give --set gp.population_size=3 instead");
+  EXPECT_EQ(gp.fix_by_setting("elitism", "1"),
+            "set gp.elitism = 1 (base.toml:2) or add --set gp.elitism=1");
+  // Located at the --set (the most recent word), every value with where it came from.
+  EXPECT_EQ(input_error_of([&] {
+              gp.fail_keys({"elitism", "population_size", "rate"}, "gp.elitism must be below it",
+                           "lower it");
+            }),
+            "--set gp.population_size=2: gp.elitism must be below it: gp.elitism = 2 "
+            "(base.toml:2), gp.population_size = 2 (--set), gp.rate = 0.5 (default); lower it");
+  // Without a --set: at the file's value.
+  EXPECT_THAT(input_error_of([&] {
+                gp.fail_keys({"rate", "elitism"}, "w", "f");
+              }),
+              ::testing::StartsWith("base.toml:2: w: gp.rate = 0.5 (default)"));
+}
+
 TEST(FormatToml, FloatsAreShortestAndEverythingReadsBackExactly) {
   toml::table t;
   t.insert("name", "a \"quoted\" word");

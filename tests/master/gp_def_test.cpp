@@ -97,6 +97,13 @@ TEST(GpDef, RatiosMustSumToOne) {
   EXPECT_THAT(e, HasSubstr("gp.reproduction_ratio"));
   EXPECT_THAT(e, HasSubstr("must be 1"));
   EXPECT_EQ(error_of("[gp]\nselection_ratio = 0.2\nreproduction_ratio = 0.8\n"), "");
+  // Each value with where it came from, and the fix on the one of less precedence.
+  EXPECT_EQ(e,
+            "run.toml:2: gp.selection_ratio + gp.reproduction_ratio must be 1 (the two ways of "
+            "making an offspring), not 1.1: gp.selection_ratio = 0.2 (run.toml:2), "
+            "gp.reproduction_ratio = 0.9 (default); add --set gp.reproduction_ratio=0.8");
+  EXPECT_THAT(error_of("[gp]\nreproduction_ratio = 0.5\n"),
+              HasSubstr("add --set gp.selection_ratio=0.5"));
 }
 
 TEST(GpDef, ConsistencyChecks) {
@@ -107,7 +114,12 @@ TEST(GpDef, ConsistencyChecks) {
   // A full tree of depth 9 has 511 nodes: more than the stage-1 size limit.
   EXPECT_THAT(error_of("[gp]\ninit_max_depth = 9\n"), HasSubstr("sensorless_max_size"));
   EXPECT_THAT(error_of("[gp]\nconstant_min = 3\n"), HasSubstr("gp.constant_max"));
-  EXPECT_THAT(error_of("[gp]\npopulation_size = 5\nelitism = 1\n"), HasSubstr("gp.pool_size"));
+  EXPECT_EQ(error_of("[gp]\npopulation_size = 5\nelitism = 1\n"),
+            "run.toml:2: gp.pool_size must not exceed gp.population_size: gp.pool_size = 6 "
+            "(default), gp.population_size = 5 (run.toml:2); add --set gp.pool_size=5");
+  EXPECT_EQ(error_of("[gp]\npopulation_size = 4\n"),
+            "run.toml:2: gp.elitism must be below gp.population_size: gp.elitism = 4 (default), "
+            "gp.population_size = 4 (run.toml:2); add --set gp.elitism=3");
   EXPECT_THAT(error_of("[gp]\ngt_seed_assignment = \"cyclic\"\n"),
               HasSubstr("must be one of round_robin, random"));
 }
