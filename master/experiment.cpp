@@ -1,5 +1,6 @@
 #include "master/experiment.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <map>
@@ -9,6 +10,7 @@
 #include "common/errors.hpp"
 #include "common/random.hpp"
 #include "common/run_folder.hpp"
+#include "common/suggest.hpp"
 #include "master/stage_policy.hpp"
 
 namespace snakebot {
@@ -75,6 +77,95 @@ void absolute_seed_pools(toml::table& t) {
       if (toml::table* a = arm.as_table()) absolute_in((*a)["set"].as_table());
 }
 
+// The tables of a run config ([run], [gp], [physics], ...): those of the defaults' effective
+// config.
+const std::vector<std::string>& run_config_tables() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    const RunConfig defaults = read_run_config(toml::table{}, "the default run config");
+    for (const auto& [k, v] : defaults.effective)
+      out.emplace_back(k.str());
+    return out;
+  }();
+  return names;
+}
+
+// The first value below `t`, for an example: its dotted key and its TOML text.
+std::pair<std::string, std::string> first_value(const toml::table& t) {
+  const std::map<std::string, std::string> flat = flatten_toml(t);
+  if (flat.empty()) return {"", "..."};
+  return *flat.begin();
+}
+
+// A TOML value's text as --set takes it in a shell's single quotes: a plain string bare.
+std::string set_value(const std::string& toml_text) {
+  if (toml_text.size() < 2 || toml_text.front() != '\'' || toml_text.back() != '\'')
+    return toml_text;
+  const std::string word = toml_text.substr(1, toml_text.size() - 2);
+  for (const char c : word)
+    if (!std::isalnum(static_cast<unsigned char>(c)) &&
+        std::string_view("_-./").find(c) == std::string_view::npos)
+      return "\"" + word + "\"";
+  return word;
+}
+
+// An override table ([set], an arm's set) takes run config keys whole ("gp.population_size"); a
+// table in it is the dotted key unquoted (--set set.gp.population_size=20, [set.gp]).
+void check_whole_keys(const toml::table* set, const std::string& path,
+                      const std::string& set_path) {
+  if (set == nullptr) return;
+  for (const auto& [k, v] : *set) {
+    const toml::table* inner = v.as_table();
+    if (inner == nullptr) continue;
+    const auto [leaf, value] = first_value(*inner);
+    const std::string key = std::string(k.str()) + "." + leaf;
+    const std::string form =
+        set_by_override(v) ? "--set '" + set_path + ".\"" + key + "\"=" + set_value(value) + "'"
+                           : "\"" + key + "\" = " + value + " in [" + set_path + "]";
+    throw InputError(located_node_message(
+        &v, path,
+        "[" + set_path + "] takes a run config's keys whole, in quotes: " + form + " overrides " +
+            key + " of " +
+            (set_path == "set" ? std::string("every arm's run config") : "the arm's run config")));
+  }
+}
+
+// A table of the design that is none of its own: a run config's table given to the design
+// (--set gp.population_size=20 meant for the arms), or a misspelt name.
+[[noreturn]] void unknown_design_table(const std::string& name, const toml::node& v,
+                                       const std::string& path, const ExperimentDesign& e,
+                                       bool named_arms) {
+  const std::vector<std::string>& run_tables = run_config_tables();
+  if (std::find(run_tables.begin(), run_tables.end(), name) == run_tables.end()) {
+    const std::vector<std::string> design_tables = {"experiment", "arms", "configs", "set"};
+    const auto near = closest_name(name, design_tables);
+    throw InputError(located_node_message(
+        &v, path,
+        "unknown table \"" + excerpt(name) + "\"" +
+            (near ? "; did you mean [" + *near + "]?"
+                  : " (a design has [experiment], [arms.NAME] or [configs], and [set])")));
+  }
+  std::pair<std::string, std::string> example{"...", "..."};
+  if (const toml::table* t = v.as_table()) example = first_value(*t);
+  const std::string key = name + "." + example.first;
+  std::string forms;
+  if (set_by_override(v)) {
+    forms = "for every arm, --set 'set.\"" + key + "\"=" + set_value(example.second) + "'";
+    if (named_arms && !e.arms.empty())
+      forms += "; for one arm, --set 'arms." + e.arms.front().name + ".set.\"" + key +
+               "\"=" + set_value(example.second) + "'";
+  } else {
+    forms = "for every arm, \"" + key + "\" = " + example.second + " in [set]";
+    if (named_arms)
+      forms +=
+          "; for one arm, set = { \"" + key + "\" = " + example.second + " } in its [arms.NAME]";
+  }
+  throw InputError(located_node_message(
+      &v, path,
+      "[" + excerpt(name) + "] is a table of a run config, not of an experiment design; to set " +
+          key + " in the arms' run configs: " + forms));
+}
+
 bool valid_arm_name(std::string_view name) {
   if (name.empty() || name.size() > 64) return false;
   for (char c : name)
@@ -91,6 +182,18 @@ namespace {
 // `sets` receives the [set] overrides.
 ExperimentDesign read_plan(toml::table& t, const std::string& path,
                            std::vector<std::string>& sets) {
+  // The commonest mix-up: a run config given where a design is expected.
+  if (!t.contains("experiment") && !t.contains("arms") && !t.contains("configs")) {
+    std::string tables;
+    for (const std::string& name : run_config_tables())
+      if (t.contains(name)) tables += (tables.empty() ? "[" : ", [") + name + "]";
+    if (!tables.empty())
+      throw InputError(path + " is a run config (" + tables +
+                       "), not an experiment design: run it with `snakebot evolve --config " +
+                       path +
+                       " --out DIR`; a design has [experiment] and a table [arms.NAME] per arm, "
+                       "e.g. configs/mid.toml");
+  }
   TableReader root(t, path);
   ExperimentDesign e;
   TableReader ex = root.sub("experiment");
@@ -105,6 +208,7 @@ ExperimentDesign read_plan(toml::table& t, const std::string& path,
                      "experiment.approaches (with [configs]), not both");
   absolute_seed_pools(t);
   // [set]: overrides for every run, as dotted keys.
+  check_whole_keys(t["set"].as_table(), path, "set");
   sets = overrides_of(t["set"].as_table());
   root.sub("set");  // read above; keeps finish() from calling it unknown
   const fs::path base = fs::path(path).parent_path();
@@ -139,6 +243,7 @@ ExperimentDesign read_plan(toml::table& t, const std::string& path,
         arm.fail("set",
                  "must be a table of overrides, e.g. set = { \"gp.gt_construction\" = "
                  "\"literal\" }");
+      check_whole_keys(t["arms"][name]["set"].as_table(), path, "arms." + name + ".set");
       a.overrides = overrides_of(t["arms"][name]["set"].as_table());
       arm.sub("set");
       arm.finish();
@@ -174,8 +279,7 @@ ExperimentDesign read_plan(toml::table& t, const std::string& path,
                                  "unknown key \"experiment." + excerpt(k.str()) + "\""));
   for (const auto& [k, v] : t)
     if (k.str() != "experiment" && k.str() != "configs" && k.str() != "set" && k.str() != "arms")
-      throw InputError(located(path, static_cast<long>(v.source().begin.line),
-                               "unknown table \"" + excerpt(k.str()) + "\""));
+      unknown_design_table(std::string(k.str()), v, path, e, arm_list != nullptr);
   if (arm_list != nullptr && t.contains("configs"))
     throw InputError(path +
                      ": [configs] belongs to experiment.approaches; with experiment.arms "

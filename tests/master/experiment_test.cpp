@@ -172,6 +172,64 @@ TEST(Experiment, ArmsAreCheckedOneByOne) {
               HasSubstr("[configs] belongs to experiment.approaches"));
 }
 
+std::string error_with(const std::string& path, const std::vector<std::string>& sets) {
+  try {
+    read_experiment_design(path, "/tmp/out", sets);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Run config keys reach the arms only through [set] or an arm's set, whole and quoted: the other
+// forms are refused with the form that works, on the command line or in the file.
+TEST(Experiment, RunConfigKeysGivenToTheDesignShowTheFormThatWorks) {
+  const std::string path = design("forms", kArms);
+  EXPECT_EQ(error_with(path, {"gp.population_size=20"}),
+            "--set gp.population_size=20: [gp] is a table of a run config, not of an experiment "
+            "design; to set gp.population_size in the arms' run configs: for every arm, --set "
+            "'set.\"gp.population_size\"=20'; for one arm, --set "
+            "'arms.canonical.set.\"gp.population_size\"=20'");
+  EXPECT_EQ(error_with(path, {"set.gp.population_size=20"}),
+            "--set set.gp.population_size=20: [set] takes a run config's keys whole, in quotes: "
+            "--set 'set.\"gp.population_size\"=20' overrides gp.population_size of every arm's "
+            "run config");
+  EXPECT_EQ(error_with(path, {"arms.gt.set.gp.gt_construction=literal"}),
+            "--set arms.gt.set.gp.gt_construction=literal: [arms.gt.set] takes a run config's "
+            "keys whole, in quotes: --set 'arms.gt.set.\"gp.gt_construction\"=literal' overrides "
+            "gp.gt_construction of the arm's run config");
+  // The forms shown work.
+  EXPECT_EQ(error_with(path, {"set.\"gp.population_size\"=20",
+                              "arms.gt.set.\"gp.gt_construction\"=literal"}),
+            "");
+  // In the file: its line, and the TOML to write.
+  const std::string table = design("file-gp", kArms + "\n[gp]\npopulation_size = 20\n");
+  EXPECT_EQ(error_of(table),
+            table +
+                ":23: [gp] is a table of a run config, not of an experiment design; to set "
+                "gp.population_size in the arms' run configs: for every arm, "
+                "\"gp.population_size\" = 20 in [set]; for one arm, set = { "
+                "\"gp.population_size\" = 20 } in its [arms.NAME]");
+  const std::string nested = design("file-set", kArms + "\n[set.gp]\npopulation_size = 20\n");
+  EXPECT_EQ(error_of(nested), nested +
+                                  ":23: [set] takes a run config's keys whole, in quotes: "
+                                  "\"gp.population_size\" = 20 in [set] overrides "
+                                  "gp.population_size of every arm's run config");
+  // Neither the design's nor a run config's: the nearest design table.
+  EXPECT_EQ(error_with(path, {"experimnt.runs=3"}),
+            "--set experimnt.runs=3: unknown table \"experimnt\"; did you mean [experiment]?");
+}
+
+TEST(Experiment, ARunConfigGivenAsADesignGetsTheEvolveCommand) {
+  EXPECT_EQ(error_of(kSmoke),
+            kSmoke +
+                " is a run config ([fitness], [gp], [physics], [run]), not an experiment design: "
+                "run it with `snakebot evolve --config " +
+                kSmoke +
+                " --out DIR`; a design has [experiment] and a table [arms.NAME] per arm, e.g. "
+                "configs/mid.toml");
+}
+
 // A folder written by an older version records run configs as paths relative to the design file:
 // the same design as today's absolute form. More runs grow it; fewer runs, or any other change,
 // are refused naming the key.
