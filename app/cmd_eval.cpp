@@ -193,27 +193,12 @@ void print_pool_text(const EvalOptions& o, const SceneSpec& scene,
   }
 }
 
-// The SimDef a hall of fame's genomes were scored with: --config's, or its run's config.toml
-// beside the file. No silent default: other physics would give other fitness.
-SimDef hall_sim_def(const EvalOptions& o) {
-  if (!o.spec.config_path.empty()) return trial_sim_def(o.spec);
-  const std::filesystem::path dir = std::filesystem::path(o.genome_path).parent_path();
-  if (!std::filesystem::exists(dir / kConfigFile))
-    throw InputError(o.genome_path + ": a hall of fame's genomes are re-run with their run's " +
-                     "simulation settings, and there is no " + kConfigFile +
-                     " beside it: give the run's config with --config RUN/" + kConfigFile +
-                     " (or other trials with --scene, --trial-seed, ...)");
-  RunFolder run;
-  run.dir = dir;
-  return report::run_sim_def(run);
-}
-
 // A hall of fame without trial options: each chosen genome in the trials that scored it, with
 // the recorded and the re-run fitness.
 int run_eval_recorded(const EvalOptions& o, const GenomeFile& file,
                       const std::vector<std::size_t>& chosen) {
   const HallOfFame& hall = *file.hall;
-  const SimDef def = hall_sim_def(o);
+  const SimDef def = hall_sim_def(o.spec, o.genome_path);
   TrialRunner runner(def);
   TrajectoryRecorder recorder;
   const std::string source = std::filesystem::path(o.genome_path).filename().string();
@@ -270,7 +255,9 @@ int run_eval_recorded(const EvalOptions& o, const GenomeFile& file,
 
 int run_eval(const EvalOptions& o) {
   // Any valid genome may be evaluated, sensing or not.
-  const GenomeFile file = read_genome_input(o.genome_path, GenomeRules{Sensing::On, TreeLimits{}});
+  const GenomeFile file =
+      read_genome_input(o.genome_path, GenomeRules{Sensing::On, TreeLimits{}},
+                        "re-runs its best genome in the trial(s) that scored it");
   const bool pool = file.kind != GenomeFileKind::Genome;
   if (file.records.empty())
     throw InputError(o.genome_path + ": " + (file.hall ? "the hall of fame" : "the pool") +
@@ -365,7 +352,7 @@ void add_eval_command(CLI::App& app, CommandRun& run) {
   not_with_run(trials);
   add_genome_option(*cmd, o->choice,
                     "evaluate only genome K of the file (from 0, in file order; a hall of fame's "
-                    "numbering is the one `show` prints)");
+                    "numbering is the one `show` prints; default: every genome)");
   not_with_run(o->choice.option);
   not_with_run(
       cmd->add_option("--trajectory", o->trajectory_path,

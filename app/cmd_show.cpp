@@ -69,7 +69,9 @@ void add_show_command(CLI::App& app, CommandRun& run) {
                 "simplify to the same value bit for bit (keeps constants below 1e-12, which the "
                 "default shows as 0)")
       ->excludes(raw_flag);
-  add_genome_option(*cmd, *choice, "print only genome K of the file (from 0, in file order)");
+  add_genome_option(
+      *cmd, *choice,
+      "print only genome K of the file (from 0, in file order; default: every genome)");
   cmd->callback([&run, path, raw, exact, choice] {
     run = [path, raw, exact, choice] {
       const TreeView view = *raw ? TreeView::Raw : *exact ? TreeView::Exact : TreeView::Reading;

@@ -1,5 +1,8 @@
 #include "app/genome_input.hpp"
 
+#include <filesystem>
+
+#include "common/config_reader.hpp"
 #include "common/errors.hpp"
 #include "common/parse_number.hpp"
 #include "common/run_folder.hpp"
@@ -7,10 +10,60 @@
 
 namespace snakebot::app {
 
-GenomeFile read_genome_input(const std::string& path, const GenomeRules& rules) {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A folder given where a genome file is expected: a run's or an experiment's says what to give.
+void check_not_a_folder(const std::string& path, const std::string& run_does) {
+  if (!fs::is_directory(path)) return;
+  const fs::path dir(path);
+  if (is_run_folder(dir)) {
+    std::string files;
+    for (const char* f : {kBestGenomeFile, kHallOfFameFile, kPoolFile})
+      if (fs::exists(dir / f)) files += (files.empty() ? "" : ", ") + (dir / f).string();
+    std::string what = path + " is a run folder, not a genome file";
+    if (!run_does.empty()) what += ": --run " + path + " " + run_does;
+    if (!files.empty())
+      what +=
+          (run_does.empty() ? ": give one of its files, " : "; or give one of its files, ") + files;
+    throw InputError(what);
+  }
+  if (is_experiment_folder(dir)) {
+    const std::vector<RunFolderPlace> runs = list_run_folders(dir);
+    std::string what = path + " is an experiment folder, not a genome file: give one of its runs";
+    if (!runs.empty())
+      what += ", e.g. " + (run_does.empty() ? (runs.front().dir / kBestGenomeFile).string()
+                                            : "--run " + runs.front().dir.string());
+    throw InputError(what);
+  }
+  throw InputError(path + " is a folder, not a genome file");
+}
+
+// A TOML file (a config) given where a genome file is expected.
+void check_not_toml(const std::string& text, const std::string& path, const std::string& run_does) {
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos || text[first] == '<') return;
+  try {
+    if (parse_toml_text(text, path).empty()) return;
+  } catch (const InputError&) {
+    return;  // not TOML either: the XML reader says what is wrong
+  }
+  throw InputError(path +
+                   " is TOML (a config), not a genome file: give a genome (<genome> XML), a pool "
+                   "(<genomes>) or a run's hall_of_fame.xml" +
+                   (run_does.empty() ? std::string() : "; a config goes with --config"));
+}
+
+}  // namespace
+
+GenomeFile read_genome_input(const std::string& path, const GenomeRules& rules,
+                             const std::string& run_does) {
   GenomeFile f;
   f.path = path;
+  check_not_a_folder(path, run_does);
   const std::string text = read_text_file(path);
+  check_not_toml(text, path, run_does);
   if (is_hall_of_fame_document(text)) {
     f.kind = GenomeFileKind::HallOfFame;
     f.hall = read_hall_of_fame_file(path);
@@ -25,9 +78,9 @@ GenomeFile read_genome_input(const std::string& path, const GenomeRules& rules) 
 }
 
 void add_genome_option(CLI::App& cmd, GenomeChoice& choice, const std::string& help) {
-  // No default shown: without the option every genome of the file is taken, not genome 0.
-  choice.option =
-      cmd.add_option("--genome", choice.index, help + " (default: every genome)")->default_str("");
+  // No default shown: without the option the command takes every genome of the file (or its
+  // only one), not genome 0; `help` says which.
+  choice.option = cmd.add_option("--genome", choice.index, help)->default_str("");
 }
 
 std::vector<std::size_t> chosen_genomes(const GenomeFile& file, const GenomeChoice& choice) {

@@ -27,10 +27,14 @@ struct GenomeFile {
 };
 
 // Reads `path` of any of the three kinds: genomes and pools under `rules`, a hall of fame as
-// common/run_folder.hpp reads it. InputError naming the file and line.
-GenomeFile read_genome_input(const std::string& path, const GenomeRules& rules);
+// common/run_folder.hpp reads it. InputError naming the file and line; for a run or experiment
+// folder, or a TOML config, given instead, saying what to give: `run_does` is what the command's
+// --run DIR does ("" for a command without --run and --config).
+GenomeFile read_genome_input(const std::string& path, const GenomeRules& rules,
+                             const std::string& run_does = "");
 
-// --genome K, added to `cmd`: which genome of the file (all of them when not given).
+// --genome K, added to `cmd`: which genome of the file (`help` says what the command takes
+// without it).
 struct GenomeChoice {
   std::size_t index = 0;
   CLI::Option* option = nullptr;

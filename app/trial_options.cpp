@@ -1,9 +1,13 @@
 #include "app/trial_options.hpp"
 
+#include <filesystem>
+
 #include "app/cli_checks.hpp"
 #include "common/config_reader.hpp"
+#include "common/errors.hpp"
 #include "common/fitness_aggregate.hpp"
 #include "common/parse_number.hpp"
+#include "common/run_folder.hpp"
 
 namespace snakebot::app {
 
@@ -60,6 +64,19 @@ SimDef trial_sim_def(const TrialOptions& o) {
   const toml::table table = parse_toml_file(o.config_path);
   TableReader root(table, o.config_path);
   return read_sim_def(root);
+}
+
+SimDef hall_sim_def(const TrialOptions& o, const std::string& hall_path) {
+  if (!o.config_path.empty()) return trial_sim_def(o);
+  const std::filesystem::path dir = std::filesystem::path(hall_path).parent_path();
+  if (!std::filesystem::exists(dir / kConfigFile))
+    throw InputError(hall_path + ": a hall of fame's genomes are re-run with their run's " +
+                     "simulation settings, and there is no " + kConfigFile +
+                     " beside it: give the run's config with --config RUN/" + kConfigFile +
+                     " (or other trials with --scene, --trial-seed, ...)");
+  RunFolder run;
+  run.dir = dir;
+  return report::run_sim_def(run);
 }
 
 std::string rerun_verdict(double recorded, const std::string& source, double rerun,

@@ -49,6 +49,10 @@ SceneSpec trial_scene(const TrialOptions& o);
 // The defaults, or those of --config. Throws InputError naming file, line and key.
 SimDef trial_sim_def(const TrialOptions& o);
 
+// The SimDef a hall of fame's genomes (file `hall_path`) were scored with: --config's, or its
+// run's config.toml beside the file. No silent default: other physics would give other fitness.
+SimDef hall_sim_def(const TrialOptions& o, const std::string& hall_path);
+
 // "recorded fitness F (SOURCE), <verb> F' (mean of N trials): identical" (or "different"): a
 // genome's recorded fitness (in file `source`) beside the one its recorded trials gave again.
 std::string rerun_verdict(double recorded, const std::string& source, double rerun,

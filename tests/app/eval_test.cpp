@@ -130,6 +130,47 @@ TEST(EvalPool, EmptyPoolsAndTrajectoriesOfPoolsAreRefused) {
 
 // A smoke run with 3 trials per genome, combined by their median: the re-run gives back every
 // digit of the recorded best fitness.
+// A config, a run folder or an experiment folder given as the genome file: what to give instead,
+// for eval (which has --run) and show (which has not).
+TEST(EvalInput, AConfigOrAFolderGivenAsTheGenomeSaysWhatToGive) {
+  const std::string dir = scratch_dir("eval_input");
+  const CommandResult toml = run_command(snakebot_command("eval " + kSmoke));
+  EXPECT_EQ(toml.exit_code, 2) << toml.output;
+  EXPECT_EQ(toml.output, "snakebot: error: " + kSmoke +
+                             " is TOML (a config), not a genome file: give a genome (<genome> "
+                             "XML), a pool (<genomes>) or a run's hall_of_fame.xml; a config goes "
+                             "with --config\n");
+  const std::string run = dir + "/exp/gt/run-00";
+  fs::create_directories(run);
+  fs::copy_file(kSmoke, run + "/config.toml");
+  fs::copy_file(kGenomes + "sidewinder.xml", run + "/best.xml");
+  const CommandResult eval_run = run_command(snakebot_command("eval " + run));
+  EXPECT_EQ(eval_run.exit_code, 2) << eval_run.output;
+  EXPECT_EQ(eval_run.output, "snakebot: error: " + run +
+                                 " is a run folder, not a genome file: --run " + run +
+                                 " re-runs its best genome in the trial(s) that scored it; or give "
+                                 "one of its files, " +
+                                 run + "/best.xml\n");
+  const CommandResult show_run = run_command(snakebot_command("show " + run));
+  EXPECT_EQ(show_run.exit_code, 2) << show_run.output;
+  EXPECT_THAT(show_run.output, HasSubstr(run +
+                                         " is a run folder, not a genome file: give one of "
+                                         "its files, " +
+                                         run + "/best.xml\n"));
+  const CommandResult eval_exp = run_command(snakebot_command("eval " + dir + "/exp"));
+  EXPECT_EQ(eval_exp.exit_code, 2) << eval_exp.output;
+  EXPECT_THAT(eval_exp.output, HasSubstr(dir +
+                                         "/exp is an experiment folder, not a genome file: "
+                                         "give one of its runs, e.g. --run " +
+                                         run + "\n"));
+  const CommandResult show_exp = run_command(snakebot_command("show " + dir + "/exp"));
+  EXPECT_THAT(show_exp.output, HasSubstr("e.g. " + run + "/best.xml\n"));
+  const CommandResult folder = run_command(snakebot_command("eval " + dir + "/exp/gt"));
+  EXPECT_EQ(folder.exit_code, 2) << folder.output;
+  EXPECT_THAT(folder.output, HasSubstr(dir + "/exp/gt is a folder, not a genome file\n"));
+  fs::remove_all(dir);
+}
+
 TEST(EvalRun, RerunsTheBestGenomeInTheTrialsThatScoredIt) {
   const std::string dir = scratch_dir("eval_run");
   const std::string run = dir + "/run";

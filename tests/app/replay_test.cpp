@@ -91,6 +91,62 @@ TEST(Replay, ARunsBestGenomeGivesBackItsRecordedFitness) {
   EXPECT_FALSE(fs::exists(dir + "/3.html"));
 }
 
+// --genome K: a hall of fame's genome in the trial that scored it (--trial picks one of several),
+// with the run's settings, and a pool's genome in the trial the options give.
+TEST(Replay, AGenomeOfAHallOfFameOrAPoolByItsIndex) {
+  const std::string dir = scratch_dir("replay_hall");
+  const std::string run = dir + "/run";
+  const CommandResult evolved =
+      run_command(snakebot_command("evolve --config " + kSmoke + " --out " + run +
+                                   " --set fitness.trials=2 run.hall_of_fame=3"));
+  ASSERT_EQ(evolved.exit_code, 0) << evolved.output;
+  const std::string hall = run + "/hall_of_fame.xml";
+  const CommandResult r = run_command(
+      snakebot_command("replay " + hall + " --genome 4 --trial 1 --out " + dir + "/4.html"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(hall + " genome 4 (0..5): stage 1 rank 1 (0..2), fitness "));
+  const json page = page_data(dir + "/4.html");
+  ASSERT_TRUE(page.is_object());
+  // The trial eval re-runs for that genome, with the run's 2-second trials.
+  const CommandResult eval = run_command(snakebot_command("eval " + hall + " --genome 4 --json"));
+  ASSERT_EQ(eval.exit_code, 0) << eval.output;
+  const json evaluated = json::parse(eval.output);
+  EXPECT_EQ(page["trial"]["trial_seed"], evaluated["genomes"][0]["trials"][1]["trial_seed"]);
+  EXPECT_EQ(page["trial"]["fitness"], evaluated["genomes"][0]["trials"][1]["fitness"]);
+
+  const CommandResult several =
+      run_command(snakebot_command("replay " + hall + " --out " + dir + "/x.html"));
+  EXPECT_EQ(several.exit_code, 2) << several.output;
+  EXPECT_THAT(several.output,
+              HasSubstr(hall + " holds 6 genomes, 0..5, and a page shows one: choose it with "
+                               "--genome K"));
+  const CommandResult beyond = run_command(
+      snakebot_command("replay " + hall + " --genome 0 --trial 2 --out " + dir + "/x.html"));
+  EXPECT_EQ(beyond.exit_code, 2) << beyond.output;
+  EXPECT_THAT(beyond.output,
+              HasSubstr("--trial 2: " + hall + " genome 0 (0..5) was scored in 2 trials, 0..1"));
+  const CommandResult pool = run_command(snakebot_command(
+      "replay " + run + "/pool.xml --genome 2 --scene corridor --out " + dir + "/p.html"));
+  ASSERT_EQ(pool.exit_code, 0) << pool.output;
+  EXPECT_THAT(pool.output, HasSubstr(run + "/pool.xml genome 2 (0..2) in the corridor"));
+  const CommandResult pool_trial = run_command(snakebot_command(
+      "replay " + run + "/pool.xml --genome 2 --trial 1 --out " + dir + "/x.html"));
+  EXPECT_EQ(pool_trial.exit_code, 2) << pool_trial.output;
+  EXPECT_THAT(pool_trial.output, HasSubstr("give the trial with --trial-seed"));
+  EXPECT_FALSE(fs::exists(dir + "/x.html"));
+
+  // Scored in one trial: the replay gives back the recorded fitness.
+  const CommandResult one = run_command(snakebot_command("evolve --config " + kSmoke + " --out " +
+                                                         dir + "/one --set run.hall_of_fame=3"));
+  ASSERT_EQ(one.exit_code, 0) << one.output;
+  const CommandResult best = run_command(snakebot_command(
+      "replay " + dir + "/one/hall_of_fame.xml --genome 0 --out " + dir + "/best.html"));
+  ASSERT_EQ(best.exit_code, 0) << best.output;
+  EXPECT_THAT(best.output, HasSubstr("(hall_of_fame.xml), replayed "));
+  EXPECT_THAT(best.output, HasSubstr("(mean of 1 trial): identical\n"));
+  fs::remove_all(dir);
+}
+
 // Every bad input: exit 2, a message naming it, and the existing page untouched.
 TEST(Replay, BadInputNeverWritesAPage) {
   const std::string dir = scratch_dir("replay_errors");
