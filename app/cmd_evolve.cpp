@@ -85,18 +85,41 @@ int run_evolve(const EvolveArgs& a, const MpiEnvironment& mpi) {
 void add_evolve_command(CLI::App& app, CommandRun& run, MpiSession& mpi) {
   auto args = std::make_shared<EvolveArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "evolve", "Run one evolution (start with --config/--out, or continue with --resume)");
-  cmd->add_option("--config", args->config, "Run configuration (TOML), e.g. configs/gt.toml")
+      "evolve",
+      "Run one evolution: start it with --config FILE --out DIR (both required), or continue it "
+      "with --resume DIR");
+  cmd->add_option("--config", args->config,
+                  "Run configuration (TOML), e.g. configs/gt.toml; required to start a run; with "
+                  "--resume, read instead of DIR/config.toml")
+      ->type_name("FILE")
       ->transform([](const std::string& path) { return find_config(path); });
-  cmd->add_option("--out", args->out, "Run folder to create");
-  cmd->add_option("--resume", args->resume, "Run folder to continue from its checkpoint");
-  cmd->add_option("--seed", args->seed, "Run seed (default: run.seed of the config)");
+  cmd->add_option("--out", args->out,
+                  "Run folder to create (new or empty); required to start a run")
+      ->type_name("DIR");
+  cmd->add_option("--resume", args->resume,
+                  "Run folder to continue from its checkpoint (instead of --out)")
+      ->type_name("DIR");
+  // A string, so that a bad seed is named as --seed by load_run_config.
+  cmd->add_option("--seed", args->seed,
+                  "Run seed, 0..9223372036854775807 (default: run.seed of the config)")
+      ->type_name("UINT");
   cmd->add_option("--seed-pool", args->seed_pool,
-                  "Pool file (<genomes> XML) to seed stage 2 from, skipping stage 1");
-  cmd->add_option("--set", args->sets, "Override a config key, e.g. --set gp.population_size=50")
+                  "Pool file (<genomes> XML) to seed stage 2 from, skipping stage 1 (default: "
+                  "run.seed_pool of the config, usually none)")
+      ->type_name("FILE");
+  cmd->add_option("--set", args->sets,
+                  "Override a config key, the value in TOML (a bare word is a string), e.g. --set "
+                  "gp.population_size=50 (default: none)")
+      ->type_name("KEY=VALUE")
+      ->default_str("")
       ->take_all();
   cmd->add_flag("--fallback-previous", args->fallback_previous,
                 "With --resume: use checkpoint.prev.xml if checkpoint.xml is corrupt");
+  cmd->footer(
+      "Start:    snakebot evolve --config FILE --out DIR [--seed N] [--seed-pool FILE] [--set "
+      "KEY=VALUE ...]\n"
+      "Continue: snakebot evolve --resume DIR [--config FILE] [--set KEY=VALUE ...] "
+      "[--fallback-previous]");
   cmd->callback([args, cmd, &run, &mpi] {
     if (args->resume.empty() && (args->config.empty() || args->out.empty()))
       throw CLI::ValidationError("evolve", "needs --config FILE --out DIR, or --resume DIR");

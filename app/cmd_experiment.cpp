@@ -187,7 +187,10 @@ void add_experiment_command(CLI::App& app, CommandRun& run, MpiSession& mpi) {
       ->transform([](const std::string& path) { return find_config(path); });
   cmd->add_option("--out", args->out, "Experiment folder")->required();
   cmd->add_option("--set", args->sets,
-                  "Override a key of the experiment file, e.g. --set experiment.runs=5")
+                  "Override a key of the experiment file, e.g. --set experiment.runs=5; a run "
+                  "config key of every arm: --set 'set.\"gp.population_size\"=50' (default: none)")
+      ->type_name("KEY=VALUE")
+      ->default_str("")
       ->take_all();
   cmd->add_option("--task", args->task,
                   "Run only task N (0-based, arms x runs in order; the Slurm array index)")

@@ -84,12 +84,21 @@ int run_seed(const SeedArgs& a) {
   // initial_population copies the pool (already cut to gp.pool_size) to the first indices.
   const std::size_t copies = std::min(pool.size(), population);
   const std::size_t shown_copies = std::min(copies, individuals.size());
-  std::printf(
-      "seed: %s: %zu of the %zu stage-2 initial individuals of run seed %llu (%s): "
-      "1..%zu the pool's genomes unchanged, %zu %s\n",
-      a.out.c_str(), individuals.size(), population, static_cast<unsigned long long>(config.seed),
-      a.approach_name.c_str(), shown_copies, individuals.size() - shown_copies,
-      approach == Approach::Gt ? "built by GT, C(A, B)" : "random");
+  // Individuals are numbered from 0, as in the file (`show --genome K`).
+  const auto indices = [](std::size_t from, std::size_t to) {
+    return to == from + 1 ? std::to_string(from)
+                          : std::to_string(from) + ".." + std::to_string(to - 1);
+  };
+  std::string parts;
+  if (shown_copies > 0)
+    parts = indices(0, shown_copies) +
+            (shown_copies == 1 ? " the pool's genome" : " the pool's genomes") + " unchanged";
+  if (individuals.size() > shown_copies)
+    parts += (parts.empty() ? "" : ", ") + indices(shown_copies, individuals.size()) + " " +
+             (approach == Approach::Gt ? "built by GT, C(A, B)" : "random");
+  std::printf("seed: %s: %zu of the %zu stage-2 initial individuals of run seed %llu (%s): %s\n",
+              a.out.c_str(), individuals.size(), population,
+              static_cast<unsigned long long>(config.seed), a.approach_name.c_str(), parts.c_str());
   return 0;
 }
 

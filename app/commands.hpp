@@ -39,9 +39,10 @@ void add_eval_command(CLI::App& app, CommandRun& run);
 // `snakebot seed --approach seeding|gt --pool POOL.xml --count N --out POP.xml [--seed S]
 // [--config RUN.toml] [--force]`: the first N stage-2 initial individuals, as evolve builds them.
 void add_seed_command(CLI::App& app, CommandRun& run);
-// `snakebot replay GENOME.xml [--scene plain|corridor] [--rough] [--map-seed N] [--trial-seed N]
-// [--config FILE] --out FILE.html`, or `snakebot replay --run DIR [--trial K] [--out FILE.html]`:
-// one trial simulated in this process and written as a self-contained 3D replay page.
+// `snakebot replay GENOME.xml [--genome K] [--scene plain|corridor] [--rough] [--map-seed N]
+// [--trial-seed N] [--trial K] [--config FILE] --out FILE.html`, or `snakebot replay --run DIR
+// [--trial K] [--out FILE.html]`: one trial simulated in this process (a hall of fame's genome K
+// in the trial that scored it) and written as a self-contained 3D replay page.
 void add_replay_command(CLI::App& app, CommandRun& run);
 void add_evolve_command(CLI::App& app, CommandRun& run, MpiSession& mpi);
 void add_experiment_command(CLI::App& app, CommandRun& run, MpiSession& mpi);

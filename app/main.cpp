@@ -3,6 +3,8 @@
 
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include "app/commands.hpp"
 #include "common/errors.hpp"
@@ -10,12 +12,18 @@
 
 namespace {
 
-// After a parse error: "did you mean" lines for the arguments nobody took that look like a
-// misspelt option of the chosen command (or a misspelt command).
-void suggest_for_extras(const CLI::App& app) {
+// The subcommand the command line chose, if any.
+const CLI::App* chosen_command(const CLI::App& app) {
   const CLI::App* command = nullptr;
   for (const CLI::App* sub : app.get_subcommands())
     command = sub;
+  return command;
+}
+
+// "did you mean" lines for the arguments nobody took that look like a misspelt option of the
+// chosen command (or a misspelt command).
+std::vector<std::string> suggestions_for_extras(const CLI::App& app) {
+  const CLI::App* command = chosen_command(app);
   std::vector<std::string> names;
   if (command != nullptr) {
     for (const CLI::Option* o : command->get_options())
@@ -27,13 +35,48 @@ void suggest_for_extras(const CLI::App& app) {
   }
   const std::vector<std::string> extras =
       command != nullptr ? command->remaining() : app.remaining();
+  std::vector<std::string> lines;
   for (const std::string& extra : extras) {
     // "--opt=value" is matched on its option part.
     const std::string word = extra.substr(0, extra.find('='));
     if (command != nullptr && word.rfind("--", 0) != 0) continue;
     if (const auto near = snakebot::closest_name(word, names))
-      std::fprintf(stderr, "snakebot: %s: did you mean %s?\n", word.c_str(), near->c_str());
+      lines.push_back(word + ": did you mean " + *near + "?");
   }
+  return lines;
+}
+
+// What a bad command line gets: the suggestions if there are any, else what is wrong, in the
+// project's words, and where the options are listed. Not CLI11's "Run with --help" line, which
+// says nothing the message does not.
+std::vector<std::string> parse_error_lines(const CLI::App& app, const CLI::ParseError& e) {
+  std::vector<std::string> lines = suggestions_for_extras(app);
+  if (!lines.empty()) return lines;
+  const CLI::App* command = chosen_command(app);
+  if (command == nullptr) {
+    std::string commands;
+    for (const CLI::App* sub : app.get_subcommands({}))
+      commands += (commands.empty() ? "" : ", ") + sub->get_name();
+    const std::vector<std::string> extras = app.remaining();
+    if (!extras.empty() && extras.front().rfind('-', 0) != 0)
+      return {"unknown command " + extras.front() + "; the commands are " + commands +
+              " (snakebot --help describes them)"};
+    if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::RequiredError))
+      return {"give a command: " + commands + " (snakebot --help describes them)"};
+    return {e.what()};
+  }
+  const std::string name = command->get_name();
+  if (e.get_exit_code() == static_cast<int>(CLI::ExitCodes::ExtrasError)) {
+    for (const std::string& extra : command->remaining())
+      lines.push_back(name + ": " +
+                      (extra.rfind('-', 0) == 0 ? "unknown option " : "unexpected argument ") +
+                      extra + " (snakebot " + name + " --help lists its options)");
+    if (!lines.empty()) return lines;
+  }
+  // Named after the command, once ("seed: --pool is required").
+  const std::string what = e.what();
+  if (what.rfind(name + ":", 0) == 0) return {what};
+  return {name + ": " + what};
 }
 
 }  // namespace
@@ -64,10 +107,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    if (code != 0) suggest_for_extras(app);
-    // Bad command lines are bad input (exit 2); --help and --version are not errors.
-    return code == 0 ? 0 : static_cast<int>(ExitCode::BadInput);
+    // --help and --version are not errors; bad command lines are bad input (exit 2).
+    if (e.get_exit_code() == 0) return app.exit(e);
+    for (const std::string& line : parse_error_lines(app, e))
+      std::fprintf(stderr, "snakebot: error: %s\n", line.c_str());
+    return static_cast<int>(ExitCode::BadInput);
   }
   // Typed errors are caught once, here, and become a message and an exit code.
   try {

@@ -104,7 +104,8 @@ TEST(Seed, WithoutConfigItUsesEvolvesDefaults) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // Population 200 and run seed 1 of the defaults; the pool's 2 genomes, then 198 C(A, B).
   EXPECT_THAT(r.output, HasSubstr("200 of the 200 stage-2 initial individuals of run seed 1 (gt): "
-                                  "1..2 the pool's genomes unchanged, 198 built by GT"));
+                                  "0..1 the pool's genomes unchanged, 2..199 built by GT, "
+                                  "C(A, B)\n"));
   EXPECT_EQ(population_file(dir + "/p.xml").size(), 200u);
   const CommandResult over = run_command(snakebot_command(
       "seed --approach gt --pool " + kPoolExample + " --count 201 --out " + dir + "/q.xml"));
