@@ -8,6 +8,7 @@
 
 #include "common/errors.hpp"
 #include "common/genome_xml.hpp"
+#include "common/parse_number.hpp"
 #include "common/process_usage.hpp"
 #include "common/run_folder.hpp"
 #include "common/sample_summary.hpp"
@@ -216,12 +217,33 @@ class Engine {
     s_.pool_fitness = std::move(pool.fitness);
     write_genomes_file((fs::path(dir_) / "pool.xml").string(), s_.pool, &s_.pool_fitness);
     log_->info(
-        "stage 1 ended at generation {} (stop: {}): pool of {} distinct genome(s){} "
+        "stage 1 ended at generation {} ({}); pool of {} distinct genome(s){} "
         "(fitness {:.2f} to {:.2f}) written to pool.xml",
-        s_.generation, stage1_stop_name(config_.stage1_stop), s_.pool.size(), pool_shortfall(),
+        s_.generation, stage1_end(), s_.pool.size(), pool_shortfall(),
         s_.pool_fitness.empty() ? 0.0 : s_.pool_fitness.front(),
         s_.pool_fitness.empty() ? 0.0 : s_.pool_fitness.back());
     s_.stage = Stage::Sensing;
+  }
+
+  // The config key that caps the current stage's generations.
+  std::string cap_text() const {
+    const char* key = config_.approach == Approach::Canonical ? "run.canonical_generations"
+                      : s_.stage == Stage::Locomotion         ? "run.stage1_generations"
+                                                              : "run.stage2_generations";
+    return "its last: " + std::string(key) + " = " + std::to_string(stage_cap(config_, s_.stage));
+  }
+
+  // Why stage 1 ended after the current generation (stage_over said it did): its generation
+  // cap, or else run.stage1_stop's rule.
+  std::string stage1_end() const {
+    if (s_.generation + 1 >= stage_cap(config_, s_.stage)) return cap_text();
+    const std::string rule =
+        " (run.stage1_stop = \"" + std::string(stage1_stop_name(config_.stage1_stop)) + "\")";
+    const std::string target = "run.target_fitness = " + format_double(config_.target_fitness);
+    if (config_.stage1_stop == Stage1Stop::Pool)
+      return "its " + std::to_string(config_.gp.pool_size) + " best distinct genomes reached " +
+             target + rule;
+    return "its best reached " + target + rule;
   }
 
   // Evaluates the current population (every trial of every genome, reusing known results),
@@ -345,9 +367,16 @@ class Engine {
     s_.wall_seconds = wall_now();
     save_checkpoint();
     write_summary(dir_, summary(RunStatus::Finished));
+    // The stage ended at its target (the best of the ending generation reached it) or its cap.
+    const std::string end =
+        s_.best_fitness >= config_.target_fitness
+            ? "its best reached run.target_fitness = " + format_double(config_.target_fitness)
+            : cap_text();
     log_->info(
-        "finished: best fitness {:.2f} at stage {} generation {}; {} evaluations, {} simulations",
-        s_.best_fitness, stage_number(s_.stage), s_.generation, s_.evaluations, s_.simulations);
+        "finished at stage {} generation {} ({}): best fitness {:.2f}, first reached at "
+        "generation {}; {} evaluations, {} simulations",
+        stage_number(s_.stage), s_.generation, end, s_.best_fitness, s_.best_generation,
+        s_.evaluations, s_.simulations);
     log_usage();
     log_->info("results in {} (best.xml, best.txt, hall_of_fame.xml, stats.csv, summary.json)",
                dir_);

@@ -233,6 +233,49 @@ std::uint32_t expected_stop(const FakeEvaluator& r, Stage1Stop stop, double targ
   return cap - 1;
 }
 
+// The last log line names the generation that first reached the best fitness (stats.csv's first
+// stage-2 row with that best), not the last one, and why the run ended.
+TEST(EvolutionPolicies, TheFinishedLineSaysWhereTheBestCameFromAndWhyTheRunEnded) {
+  int earlier = 0;
+  for (const char* seed : {"1", "2", "3", "4", "5", "6"}) {
+    const RunConfig c = config({"fitness.trial_seeds=\"generation\"", "run.stage2_generations=6",
+                                std::string("run.seed=") + seed});
+    const std::string dir = scratch(std::string("finished_") + seed);
+    FakeEvaluator runner;
+    ASSERT_EQ(start_run(c, dir, runner), EvolveOutcome::Finished);
+    const std::vector<StatsRow> rows = read_stats(dir);
+    double best = -1;
+    std::uint32_t first = 0;
+    for (const StatsRow& r : rows)
+      if (r.stage == Stage::Sensing && r.best > best) {
+        best = r.best;
+        first = r.generation;
+      }
+    char fitness[32];
+    std::snprintf(fitness, sizeof fitness, "%.2f", best);
+    EXPECT_THAT(slurp(dir + "/log.txt"),
+                HasSubstr("finished at stage 2 generation 5 (its last: run.stage2_generations = "
+                          "6): best fitness " +
+                          std::string(fitness) + ", first reached at generation " +
+                          std::to_string(first) + ";"))
+        << seed;
+    earlier += first < 5 ? 1 : 0;
+    fs::remove_all(dir);
+  }
+  EXPECT_GT(earlier, 0) << "some run's best came before its last generation";
+  // Ended by the target: the log says so.
+  const RunConfig c = config({"run.target_fitness=100"});
+  const std::string dir = scratch("finished_target");
+  FakeEvaluator runner;
+  ASSERT_EQ(start_run(c, dir, runner), EvolveOutcome::Finished);
+  const StatsRow last = read_stats(dir).back();
+  ASSERT_LT(last.generation, 3u) << "the fake fitness reaches 100 early";
+  EXPECT_THAT(slurp(dir + "/log.txt"),
+              HasSubstr("finished at stage 2 generation " + std::to_string(last.generation) +
+                        " (its best reached run.target_fitness = 100): best fitness "));
+  fs::remove_all(dir);
+}
+
 TEST(EvolutionPolicies, EachStageOneStopEndsWhereItSays) {
   const std::uint32_t cap = 10;
   const double target = 125;
@@ -252,9 +295,14 @@ TEST(EvolutionPolicies, EachStageOneStopEndsWhereItSays) {
       stats[stop] = stats_without_wall(dir);
       ended[stop] = static_cast<std::uint32_t>(runner.batches.size() - 2);  // + stage-2 gen 0
       EXPECT_EQ(ended[stop], expected_stop(runner, stop, target, 3, cap)) << name << " " << seed;
+      // The log says why: the cap, or the rule that held.
+      std::string why = "its last: run.stage1_generations = 10";
+      if (ended[stop] + 1 < cap)
+        why = (stop == Stage1Stop::Pool ? "its 3 best distinct genomes" : "its best") +
+              std::string(" reached run.target_fitness = 125 (run.stage1_stop = \"") + name + "\")";
       EXPECT_THAT(slurp(dir + "/log.txt"),
-                  HasSubstr("stage 1 ended at generation " + std::to_string(ended[stop]) +
-                            " (stop: " + name + ")"));
+                  HasSubstr("stage 1 ended at generation " + std::to_string(ended[stop]) + " (" +
+                            why + "); pool of "));
       if (stop == Stage1Stop::Pool && ended[stop] + 1 < cap) {
         const CheckpointState cp = read_checkpoint(dir + "/checkpoint.xml");
         ASSERT_EQ(cp.pool.size(), 3u);
