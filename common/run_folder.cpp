@@ -46,7 +46,8 @@ Incidents& Incidents::operator+=(const Incidents& o) {
 namespace {
 
 constexpr std::size_t kColumnsWithoutIncidents = 11;
-constexpr std::size_t kColumns = 15;
+constexpr std::size_t kColumnsWithoutFigures = 15;
+constexpr std::size_t kColumns = 20;
 
 std::vector<std::string> split_cells(const std::string& line) {
   std::vector<std::string> cells;
@@ -64,7 +65,8 @@ const std::vector<std::string>& column_names() {
   return names;
 }
 
-// One row of `cells` (kColumnsWithoutIncidents or kColumns of them) at `source`:`line`.
+// One row of `cells` (kColumnsWithoutIncidents, kColumnsWithoutFigures or kColumns of them) at
+// `source`:`line`.
 StatsRow parse_row(const std::vector<std::string>& cells, const std::string& source, long line) {
   const auto fail = [&](std::size_t c, const std::string& what) {
     throw InputError(located(source, line,
@@ -96,16 +98,29 @@ StatsRow parse_row(const std::vector<std::string>& cells, const std::string& sou
   if (cells[9] != "0" && cells[9] != "1") fail(9, "0 (smooth terrain) or 1 (rough)");
   r.terrain = cells[9] == "1" ? Terrain::Rough : Terrain::Smooth;
   r.wall_seconds = real(10);
-  if (cells.size() == kColumns) {
-    const bool all_empty = std::all_of(cells.begin() + kColumnsWithoutIncidents, cells.end(),
-                                       [](const std::string& c) { return c.empty(); });
-    if (!all_empty) {
-      const std::string what =
-          "a count >= 0 (all four incident cells empty for a row of an "
-          "older snakebot)";
-      r.incidents = Incidents{integer(11, UINT64_MAX, what), integer(12, UINT64_MAX, what),
-                              integer(13, UINT64_MAX, what), integer(14, UINT64_MAX, what)};
-    }
+  // Cells [from, to) all empty: a row of an older snakebot, resumed by this one.
+  const auto all_empty = [&](std::size_t from, std::size_t to) {
+    return std::all_of(cells.begin() + static_cast<std::ptrdiff_t>(from),
+                       cells.begin() + static_cast<std::ptrdiff_t>(to),
+                       [](const std::string& c) { return c.empty(); });
+  };
+  if (cells.size() >= kColumnsWithoutFigures &&
+      !all_empty(kColumnsWithoutIncidents, kColumnsWithoutFigures)) {
+    const std::string what =
+        "a count >= 0 (all four incident cells empty for a row of an "
+        "older snakebot)";
+    r.incidents = Incidents{integer(11, UINT64_MAX, what), integer(12, UINT64_MAX, what),
+                            integer(13, UINT64_MAX, what), integer(14, UINT64_MAX, what)};
+  }
+  if (cells.size() == kColumns && !all_empty(kColumnsWithoutFigures, kColumns)) {
+    const std::string what = "a count >= 0 (all five cells empty for a row of an older snakebot)";
+    GenerationFigures f;
+    f.evaluations = integer(15, UINT64_MAX, what);
+    f.simulations = integer(16, UINT64_MAX, what);
+    f.worst = real(17);
+    f.distinct_genomes = integer(18, UINT64_MAX, what);
+    f.mean_tree_depth = real(19);
+    r.figures = f;
   }
   return r;
 }
@@ -152,6 +167,14 @@ std::string format_stats_row(const StatsRow& r) {
   } else {
     line += ",,,,";
   }
+  if (r.figures) {
+    const GenerationFigures& f = *r.figures;
+    line += "," + std::to_string(f.evaluations) + "," + std::to_string(f.simulations) + "," +
+            format_double(f.worst) + "," + std::to_string(f.distinct_genomes) + "," +
+            format_double(f.mean_tree_depth);
+  } else {
+    line += ",,,,,";
+  }
   return line + "\n";
 }
 
@@ -170,18 +193,20 @@ std::vector<StatsRow> parse_stats_csv(const std::string& text, const std::string
         located(source, 1, std::string("empty file, expected the header ") + kStatsHeader));
   if (!header.empty() && header.back() == '\r') header.pop_back();
   if (header == kStatsHeader) return parse_lines(in, source, 1, {kColumns});
+  if (header == kStatsHeaderWithoutFigures)
+    return parse_lines(in, source, 1, {kColumnsWithoutFigures});
   if (header == kStatsHeaderWithoutIncidents)
     return parse_lines(in, source, 1, {kColumnsWithoutIncidents});
   throw InputError(located(source, 1,
                            "the header must be " + std::string(kStatsHeader) +
-                               " (or, from an older snakebot, without the last four columns), "
-                               "not " +
+                               " (or, from an older snakebot, without the last five or the last "
+                               "nine columns), not " +
                                excerpt(header, 200)));
 }
 
 std::vector<StatsRow> parse_stats_rows(const std::string& text, const std::string& source) {
   std::istringstream in(text);
-  return parse_lines(in, source, 0, {kColumnsWithoutIncidents, kColumns});
+  return parse_lines(in, source, 0, {kColumnsWithoutIncidents, kColumnsWithoutFigures, kColumns});
 }
 
 std::optional<Incidents> total_incidents(const std::vector<StatsRow>& rows) {

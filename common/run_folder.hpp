@@ -58,13 +58,29 @@ struct Incidents {
 
 // --- stats.csv: a header, then one row per evaluated generation ------------------------------
 
-// The header this snakebot writes, and the one before the incident columns (still read).
+// The header this snakebot writes, and those of older ones (still read): before the
+// generation's own figures, and before the incident columns too.
 inline constexpr const char* kStatsHeader =
+    "stage,generation,evaluations,simulations,best,mean,median,std,mean_tree_size,rough,"
+    "wall_seconds,unstable_trials,escaped_trials,crossover_give_ups,mutation_give_ups,"
+    "generation_evaluations,generation_simulations,worst,distinct_genomes,mean_tree_depth";
+inline constexpr const char* kStatsHeaderWithoutFigures =
     "stage,generation,evaluations,simulations,best,mean,median,std,mean_tree_size,rough,"
     "wall_seconds,unstable_trials,escaped_trials,crossover_give_ups,mutation_give_ups";
 inline constexpr const char* kStatsHeaderWithoutIncidents =
     "stage,generation,evaluations,simulations,best,mean,median,std,mean_tree_size,rough,"
     "wall_seconds";
+
+// A generation's own figures in stats.csv: what it cost (not cumulative) and the population's
+// spread, diversity and shape.
+struct GenerationFigures {
+  std::uint64_t evaluations = 0;       // (genome, trial) fitness values this generation used
+  std::uint64_t simulations = 0;       // trials simulated for it (the others were known)
+  double worst = 0;                    // the population's lowest fitness
+  std::uint64_t distinct_genomes = 0;  // genomes of different identity (common/genome_key.hpp)
+  double mean_tree_depth = 0;          // levels per tree, over both trees of every genome
+  bool operator==(const GenerationFigures&) const = default;
+};
 
 struct StatsRow {
   Stage stage = Stage::Sensing;
@@ -77,6 +93,8 @@ struct StatsRow {
   double wall_seconds = 0;  // since the run started, summed over sessions, s
   // This generation's; none in rows of an older snakebot (empty cells under the new header).
   std::optional<Incidents> incidents;
+  // This generation's; none in rows of an older snakebot (empty cells under the new header).
+  std::optional<GenerationFigures> figures = std::nullopt;
   bool operator==(const StatsRow&) const = default;
 };
 
@@ -84,10 +102,11 @@ struct StatsRow {
 std::string format_stats_row(const StatsRow& row);
 // The header line and every row.
 std::string format_stats_csv(const std::vector<StatsRow>& rows);
-// Reads stats.csv text: the header must be kStatsHeader or kStatsHeaderWithoutIncidents.
-// InputError "source:line: ..." naming the column and what it must be.
+// Reads stats.csv text: the header must be kStatsHeader, kStatsHeaderWithoutFigures or
+// kStatsHeaderWithoutIncidents. InputError "source:line: ..." naming the column and what it
+// must be.
 std::vector<StatsRow> parse_stats_csv(const std::string& text, const std::string& source);
-// Reads rows without a header (a checkpoint's copy), each of either column count.
+// Reads rows without a header (a checkpoint's copy), each of any of the three column counts.
 std::vector<StatsRow> parse_stats_rows(const std::string& text, const std::string& source);
 // Sums the rows' incidents; none if a row has none (a run begun by an older snakebot).
 std::optional<Incidents> total_incidents(const std::vector<StatsRow>& rows);

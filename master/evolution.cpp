@@ -289,7 +289,9 @@ class Engine {
     record_best(dir_, s_);
     record_hall_of_fame(dir_, config_, s_);
     s_.wall_seconds = wall_now();
-    const StatsRow row = stats_row(s_, g, mean_tree_size(s_.population), incidents_);
+    const StatsRow row =
+        stats_row(s_, g, mean_tree_size(s_.population), incidents_,
+                  generation_figures(s_.population, g, score.evaluations, score.simulated));
     incidents_ = {};
     s_.stats_rows += format_stats_row(row);
     stats_.push_back(row);

@@ -6,9 +6,12 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include "common/evolution_trials.hpp"
+#include "common/genome_key.hpp"
 #include "common/genome_xml.hpp"
+#include "master/population.hpp"
 #include "master/selection.hpp"
 
 namespace snakebot {
@@ -23,8 +26,18 @@ std::shared_ptr<spdlog::logger> open_run_log(const std::string& dir) {
   return log;
 }
 
+GenerationFigures generation_figures(const std::vector<Genome>& population, const SampleSummary& g,
+                                     std::uint64_t evaluations, std::uint64_t simulations) {
+  // Identity as evaluation reuses results by it: the key of the canonical XML.
+  std::set<GenomeKey> distinct;
+  for (const Genome& genome : population)
+    distinct.insert(genome_key(genome_to_xml(genome)));
+  return GenerationFigures{evaluations, simulations, g.min, distinct.size(),
+                           population_shape(population).mean_tree_depth};
+}
+
 StatsRow stats_row(const CheckpointState& s, const SampleSummary& g, double mean_tree_size,
-                   const Incidents& incidents) {
+                   const Incidents& incidents, const GenerationFigures& figures) {
   return StatsRow{s.stage,
                   s.generation,
                   s.evaluations,
@@ -36,7 +49,8 @@ StatsRow stats_row(const CheckpointState& s, const SampleSummary& g, double mean
                   mean_tree_size,
                   s.terrain,
                   round_to_milliseconds(s.wall_seconds),
-                  incidents};
+                  incidents,
+                  figures};
 }
 
 bool record_best(const std::string& dir, CheckpointState& s) {

@@ -23,11 +23,16 @@ namespace snakebot {
 // The run's log: every line to stdout and to DIR/log.txt (appended), flushed at once.
 std::shared_ptr<spdlog::logger> open_run_log(const std::string& dir);
 
+// The figures of the generation `population` holds, just evaluated: `g` is its fitness summary,
+// `evaluations` and `simulations` what evaluating it took.
+GenerationFigures generation_figures(const std::vector<Genome>& population, const SampleSummary& g,
+                                     std::uint64_t evaluations, std::uint64_t simulations);
+
 // The stats.csv row of the generation `s` holds, just evaluated: its fitness summary `g`, the
-// population's mean tree size and the generation's incidents (breeding's give-ups, its trials'
-// unstable and escaped counts).
+// population's mean tree size, the generation's incidents (breeding's give-ups, its trials'
+// unstable and escaped counts) and its own figures.
 StatsRow stats_row(const CheckpointState& s, const SampleSummary& g, double mean_tree_size,
-                   const Incidents& incidents);
+                   const Incidents& incidents, const GenerationFigures& figures);
 
 // If the best genome of the generation `s` holds beats the stage's best so far (or there is
 // none yet), makes it the best (genome, fitness, generation, terrain) and writes best.xml and

@@ -233,6 +233,51 @@ std::uint32_t expected_stop(const FakeEvaluator& r, Stage1Stop stop, double targ
   return cap - 1;
 }
 
+// Each stats.csv row has its generation's own figures: its evaluations and simulations (the
+// steps of the cumulative columns, and what the evaluator was asked), the lowest fitness, the
+// distinct genomes and the mean tree depth of the population (the last one's, from the final
+// checkpoint).
+TEST(EvolutionRecords, EveryRowHasItsGenerationsFigures) {
+  // Tournament copies give populations with repeated genomes.
+  const RunConfig c =
+      config({"fitness.trials=2", "gp.selection_ratio=0.5", "gp.reproduction_ratio=0.5"});
+  const std::string dir = scratch("figures");
+  FakeEvaluator runner;
+  ASSERT_EQ(start_run(c, dir, runner), EvolveOutcome::Finished);
+  const std::vector<StatsRow> rows = read_stats(dir);
+  ASSERT_EQ(rows.size(), runner.batches.size());
+  std::uint64_t evaluations = 0, simulations = 0;
+  bool repeated = false;
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    ASSERT_TRUE(rows[i].figures.has_value()) << i;
+    const GenerationFigures& f = *rows[i].figures;
+    EXPECT_EQ(f.evaluations, c.gp.population_size * 2) << i;
+    EXPECT_EQ(f.simulations, runner.batches[i].size()) << i;
+    evaluations += f.evaluations;
+    simulations += f.simulations;
+    EXPECT_EQ(rows[i].evaluations, evaluations) << i;
+    EXPECT_EQ(rows[i].simulations, simulations) << i;
+    EXPECT_LE(f.worst, rows[i].median) << i;
+    EXPECT_GE(f.distinct_genomes, 1u);
+    EXPECT_LE(f.distinct_genomes, c.gp.population_size);
+    repeated = repeated || f.distinct_genomes < c.gp.population_size;
+    EXPECT_GE(f.mean_tree_depth, 1.0) << i;
+  }
+  EXPECT_TRUE(repeated) << "some generation held copies";
+  const CheckpointState cp = read_checkpoint(dir + "/checkpoint.xml");
+  const GenerationFigures& last = *rows.back().figures;
+  EXPECT_EQ(last.worst, *std::min_element(cp.fitness.begin(), cp.fitness.end()));
+  std::set<GenomeKey> keys;
+  double depth = 0;
+  for (const Genome& g : cp.population) {
+    keys.insert(genome_key(genome_to_xml(g)));
+    depth += g.horizontal.depth() + g.vertical.depth();
+  }
+  EXPECT_EQ(last.distinct_genomes, keys.size());
+  EXPECT_DOUBLE_EQ(last.mean_tree_depth, depth / (2.0 * static_cast<double>(cp.population.size())));
+  fs::remove_all(dir);
+}
+
 // The last log line names the generation that first reached the best fitness (stats.csv's first
 // stage-2 row with that best), not the last one, and why the run ended.
 TEST(EvolutionPolicies, TheFinishedLineSaysWhereTheBestCameFromAndWhyTheRunEnded) {
