@@ -12,7 +12,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <thread>
+#include <optional>
+#include <vector>
 
 #include "common/checkpoint.hpp"
 #include "common/genome_key.hpp"
@@ -45,17 +46,34 @@ const std::string& reference_run() {
   return dir;
 }
 
+// Tests that signal or kill a run mid-run use a longer smoke run: stage 2 capped at 20
+// generations instead of 3, 23 stats rows. A smoke generation costs about 0.08 s of CPU (the
+// 2-core development VM, idle), so a run signalled after its second row has about 1.7 s to go
+// on one rank: enough for the test to stop it (SIGSTOP) and check it is mid-run, which is what
+// makes the point of the signal certain (signal_mid_run).
+const std::string kLong = "--set run.stage2_generations=20";
+constexpr int kLongRows = 23;
+
+// The uninterrupted single-rank run with kLong, once per test process.
+const std::string& long_reference_run() {
+  static const std::string dir = [] {
+    const std::string d =
+        scratch_dir(std::string("long_reference_") +
+                    ::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+        "/run";
+    const CommandResult r = run_command(snakebot_command(evolve(d, kLong)));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(stats_rows(d), kLongRows);
+    return d;
+  }();
+  return dir;
+}
+
 void expect_same_run(const std::string& a, const std::string& b) {
   EXPECT_EQ(stats_without_wall(a), stats_without_wall(b));
   EXPECT_EQ(slurp(a + "/best.xml"), slurp(b + "/best.xml"));
   EXPECT_EQ(slurp(a + "/pool.xml"), slurp(b + "/pool.xml"));
   EXPECT_EQ(slurp(a + "/hall_of_fame.xml"), slurp(b + "/hall_of_fame.xml"));
-}
-
-void wait_for_rows(const std::string& dir, int rows) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (stats_rows(dir) < rows && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
 }
 
 TEST(Evolve, FinishesAndWritesTheRunFolder) {
@@ -106,83 +124,71 @@ TEST(Evolve, IdenticalForOneTwoThreeAndFourRanks) {
 
 TEST(Evolve, KilledAtSeveralPointsAndResumedEndsIdentical) {
   const std::string dir = scratch_dir("sigkill") + "/run";
-  int pid = start_background(snakebot_command(evolve(dir)), dir + ".log0");
-  wait_for_rows(dir, 2);
-  signal_and_wait(pid, SIGKILL);
+  int pid = start_background(snakebot_command(evolve(dir, kLong)), dir + ".log0");
+  ASSERT_TRUE(wait_for_rows(dir, 2, pid));
+  ASSERT_TRUE(signal_mid_run(pid, dir, kLongRows, {{pid}, SIGKILL}));
+  EXPECT_EQ(wait_for(pid), 128 + SIGKILL);
+  EXPECT_TRUE(interrupted(dir, RunStatus::Running, kLongRows));
   // Resume and kill again further on, then resume to the end.
-  for (int rows : {4, 5}) {
+  for (int rows : {8, 15}) {
     pid = start_background(snakebot_command("evolve --resume " + dir),
                            dir + ".log" + std::to_string(rows));
-    wait_for_rows(dir, rows);
-    signal_and_wait(pid, SIGKILL);
+    ASSERT_TRUE(wait_for_rows(dir, rows, pid));
+    ASSERT_TRUE(signal_mid_run(pid, dir, kLongRows, {{pid}, SIGKILL}));
+    EXPECT_EQ(wait_for(pid), 128 + SIGKILL);
+    EXPECT_TRUE(interrupted(dir, RunStatus::Running, kLongRows));
   }
   const CommandResult r = run_command(snakebot_command("evolve --resume " + dir));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  expect_same_run(reference_run(), dir);
+  expect_same_run(long_reference_run(), dir);
+}
+
+// The helpers that make a signal's point certain fail, sending nothing, when there is no run to
+// interrupt: a finished run, a process that has ended; and a finished run is not interrupted.
+TEST(Evolve, SignalMidRunRefusesWhatIsNotARunMidRun) {
+  const std::string& dir = reference_run();
+  EXPECT_FALSE(interrupted(dir, std::nullopt, 6));
+  EXPECT_FALSE(interrupted(dir, RunStatus::Finished, 6));
+  // A live process beside a finished run: stopped, checked, let go, and not signalled.
+  const int sleeper = start_background("sleep 60", dir + ".sleep.log");
+  const ::testing::AssertionResult finished = signal_mid_run(sleeper, dir, 6, {{sleeper}, SIGTERM});
+  EXPECT_FALSE(finished);
+  // Refused by the check that comes before the kill.
+  EXPECT_THAT(finished.message(), HasSubstr("summary.json does not say \"running\""));
+  EXPECT_FALSE(child_ended(sleeper));
+  EXPECT_EQ(signal_and_wait(sleeper, SIGKILL), 128 + SIGKILL);
+  // An ended process (reaped: no such process any more).
+  const ::testing::AssertionResult gone = signal_mid_run(sleeper, dir, 6, {{sleeper}, SIGTERM});
+  EXPECT_FALSE(gone);
+  EXPECT_THAT(gone.message(), HasSubstr("is gone"));
 }
 
 TEST(Evolve, SigtermStopsWithAValidCheckpointAndExitZero) {
   const std::string dir = scratch_dir("sigterm") + "/run";
-  const int pid = start_background(snakebot_command(evolve(dir)), dir + ".log");
-  wait_for_rows(dir, 2);
-  EXPECT_EQ(signal_and_wait(pid, SIGTERM), 0);
+  const int pid = start_background(snakebot_command(evolve(dir, kLong)), dir + ".log");
+  ASSERT_TRUE(wait_for_rows(dir, 2, pid));
+  ASSERT_TRUE(signal_mid_run(pid, dir, kLongRows, {{pid}, SIGTERM, true}));
+  EXPECT_EQ(wait_for(pid), 0);
   EXPECT_THAT(slurp(dir + ".log"), HasSubstr("resume with: snakebot evolve --resume " + dir));
-  EXPECT_THAT(slurp(dir + "/summary.json"), HasSubstr("\"status\": \"stopped\""));
-  const CheckpointState cp = read_checkpoint(dir + "/checkpoint.xml");
-  EXPECT_EQ(cp.status, RunStatus::Running);
+  EXPECT_TRUE(interrupted(dir, RunStatus::Stopped, kLongRows));
   const CommandResult r = run_command(snakebot_command("evolve --resume " + dir));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  expect_same_run(reference_run(), dir);
+  expect_same_run(long_reference_run(), dir);
 }
 
 TEST(Evolve, SigtermUnderMpirunStopsEveryRankCleanly) {
   const std::string dir = scratch_dir("sigterm_mpi") + "/run";
   // USR1 is what Slurm's --signal=B:USR1 delivers to mpirun, which passes it on to the ranks.
-  const int pid = start_background(snakebot_command(evolve(dir), 3), dir + ".log");
-  wait_for_rows(dir, 2);
-  EXPECT_EQ(signal_and_wait(pid, SIGUSR1), 0) << slurp(dir + ".log");
-  EXPECT_THAT(slurp(dir + "/summary.json"), HasSubstr("\"status\": \"stopped\""));
+  const int pid = start_background(snakebot_command(evolve(dir, kLong), 3), dir + ".log");
+  ASSERT_TRUE(wait_for_rows(dir, 2, pid));
+  const int master = find_rank_process(dir, 0);
+  ASSERT_GT(master, 0);
+  ASSERT_TRUE(signal_mid_run(master, dir, kLongRows, {{pid}, SIGUSR1, true}));
+  EXPECT_EQ(wait_for(pid), 0) << slurp(dir + ".log");
+  EXPECT_TRUE(interrupted(dir, RunStatus::Stopped, kLongRows));
   const CommandResult r = run_command(snakebot_command("evolve --resume " + dir, 2));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  expect_same_run(reference_run(), dir);
-}
-
-// The process id of the snakebot rank `rank` whose command line mentions `marker`, or -1.
-int find_rank_process(const std::string& marker, int rank) {
-  for (const auto& entry : fs::directory_iterator("/proc")) {
-    const std::string name = entry.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::string cmdline = slurp(entry.path().string() + "/cmdline");
-    std::replace(cmdline.begin(), cmdline.end(), '\0', ' ');
-    if (cmdline.find("snakebot evolve") == std::string::npos ||
-        cmdline.find(marker) == std::string::npos)
-      continue;
-    std::string env = slurp(entry.path().string() + "/environ");
-    std::replace(env.begin(), env.end(), '\0', '\n');
-    // Open MPI: OMPI_COMM_WORLD_RANK; MPICH's Hydra: PMI_RANK.
-    std::string ompi("\nOMPI_COMM_WORLD_RANK=");
-    std::string pmi("\nPMI_RANK=");
-    ompi.append(std::to_string(rank)).push_back('\n');
-    pmi.append(std::to_string(rank)).push_back('\n');
-    if (env.find(ompi) != std::string::npos || env.find(pmi) != std::string::npos)
-      return std::stoi(name);
-  }
-  return -1;
-}
-
-// Waits until no rank of the job whose command line mentions `marker` is left. mpirun killed
-// with SIGKILL leaves its ranks running for about a second (they go on evolving until they notice
-// it is gone), and the run folder's lock keeps a resume out until they end.
-void wait_for_ranks_to_end(const std::string& marker, int ranks) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  const auto any_left = [&] {
-    for (int rank = 0; rank < ranks; ++rank)
-      if (find_rank_process(marker, rank) > 0) return true;
-    return false;
-  };
-  while (any_left() && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_FALSE(any_left()) << "ranks of " << marker << " still running after 60 s";
+  expect_same_run(long_reference_run(), dir);
 }
 
 // summary.json and the log give the memory and CPU time of every process, to size jobs: the
@@ -213,18 +219,27 @@ TEST(Evolve, TheSummaryGivesEveryRanksPeakMemoryAndCpuTime) {
 }
 
 // With fresh trial seeds and maps every generation and the pool stop, a run killed on 3 ranks
-// and resumed on 2 is the uninterrupted single-rank run.
+// and resumed on 2 is the uninterrupted single-rank run. Only mpirun is killed: its ranks go on
+// until they notice it is gone (about a second; docs/manual.md), so the run must last longer:
+// 60 stage-2 generations, at least 40 of them to go at the kill (about 1.8 s on 3 ranks, idle).
 TEST(Evolve, GenerationPoliciesResumeIdenticallyOnAnyRankCount) {
   const std::string base = scratch_dir("generation_policies");
   const std::string set =
-      "--set fitness.trial_seeds=generation fitness.map=generation run.stage1_stop=pool";
+      "--set fitness.trial_seeds=generation fitness.map=generation run.stage1_stop=pool "
+      "run.stage2_generations=60";
+  const int total_rows = 3 + 60;
   const CommandResult whole = run_command(snakebot_command(evolve(base + "/whole", set)));
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  ASSERT_EQ(stats_rows(base + "/whole"), total_rows);
   const std::string dir = base + "/killed";
   const int pid = start_background(snakebot_command(evolve(dir, set), 3), dir + ".log");
-  wait_for_rows(dir, 3);
-  signal_and_wait(pid, SIGKILL);
-  wait_for_ranks_to_end(dir, 3);
+  ASSERT_TRUE(wait_for_rows(dir, 3, pid));
+  const int master = find_rank_process(dir, 0);
+  ASSERT_GT(master, 0);
+  ASSERT_TRUE(signal_mid_run(master, dir, total_rows, {{pid}, SIGKILL}, 40));
+  EXPECT_EQ(wait_for(pid), 128 + SIGKILL);
+  ASSERT_TRUE(wait_for_ranks_to_end(dir, 3));
+  EXPECT_TRUE(interrupted(dir, std::nullopt, total_rows));
   const CommandResult r = run_command(snakebot_command("evolve --resume " + dir, 2));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_same_run(base + "/whole", dir);
@@ -239,11 +254,13 @@ TEST(Evolve, GenerationPoliciesResumeIdenticallyOnAnyRankCount) {
 
 TEST(Evolve, AWorkerThatDiesEndsTheJobNamingItAndResumeContinues) {
   const std::string dir = scratch_dir("deadworker") + "/run";
-  const int pid = start_background(snakebot_command(evolve(dir), 3), dir + ".log");
-  wait_for_rows(dir, 2);
+  const int pid = start_background(snakebot_command(evolve(dir, kLong), 3), dir + ".log");
+  ASSERT_TRUE(wait_for_rows(dir, 2, pid));
+  const int master = find_rank_process(dir, 0);
   const int worker = find_rank_process(dir, 2);
+  ASSERT_GT(master, 0);
   ASSERT_GT(worker, 0);
-  kill(worker, SIGKILL);
+  ASSERT_TRUE(signal_mid_run(master, dir, kLongRows, {{worker}, SIGKILL}));
   // mpirun notices the dead rank and ends the job (SIGTERM to every rank, SIGKILL a second
   // later); no hang. Before the end the master names the silent rank, leaves summary.json
   // "stopped" at the last checkpoint and says how to resume.
@@ -252,9 +269,10 @@ TEST(Evolve, AWorkerThatDiesEndsTheJobNamingItAndResumeContinues) {
     // MPICH's mpiexec (Hydra) kills every rank at once, the master too, and says so: the
     // master has no time to write anything, and the last checkpoint is what a resume continues.
     EXPECT_THAT(slurp(dir + ".log"), HasSubstr("BAD TERMINATION"));
+    EXPECT_TRUE(interrupted(dir, std::nullopt, kLongRows));
     const CommandResult r = run_command(snakebot_command("evolve --resume " + dir, 2));
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    expect_same_run(reference_run(), dir);
+    expect_same_run(long_reference_run(), dir);
     return;
   }
   EXPECT_THAT(slurp(dir + ".log"), ::testing::ContainsRegex("rank 2|process rank 2"));
@@ -264,12 +282,37 @@ TEST(Evolve, AWorkerThatDiesEndsTheJobNamingItAndResumeContinues) {
   const std::optional<RunSummary> summary = read_summary(dir);
   ASSERT_TRUE(summary.has_value());
   EXPECT_EQ(summary->status, RunStatus::Stopped);
+  EXPECT_TRUE(interrupted(dir, RunStatus::Stopped, kLongRows));
   const CheckpointState cp = read_checkpoint(dir + "/checkpoint.xml");
   EXPECT_EQ(summary->generation, cp.generation);
   EXPECT_EQ(summary->stage, cp.stage);
   const CommandResult r = run_command(snakebot_command("evolve --resume " + dir, 2));
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  expect_same_run(reference_run(), dir);
+  expect_same_run(long_reference_run(), dir);
+}
+
+// kill -9 of a whole job, then at once a resume, as a user's wrapper script does: the master may
+// still be exiting, holding the folder's lock, when the resume starts; the resume waits for it
+// (RunFolderLock) and ends as the uninterrupted run. The job is mpirun's process group and every
+// rank: Open MPI puts each rank in a process group of its own, and a rank that outlives mpirun
+// is live (it is refused at once, as GenerationPoliciesResumeIdenticallyOnAnyRankCount waits).
+TEST(Evolve, AWholeJobKilledWithSigkillIsResumedAtOnce) {
+  const std::string dir = scratch_dir("killedjob") + "/run";
+  const int pid =
+      start_background(snakebot_command(evolve(dir, kLong), 3), dir + ".log", /*own_group=*/true);
+  ASSERT_TRUE(wait_for_rows(dir, 2, pid));
+  std::vector<int> job = {-pid};
+  for (int rank = 0; rank < 3; ++rank) {
+    job.push_back(find_rank_process(dir, rank));
+    ASSERT_GT(job.back(), 0) << "rank " << rank;
+  }
+  ASSERT_TRUE(signal_mid_run(job[1], dir, kLongRows, {job, SIGKILL}));
+  EXPECT_EQ(wait_for(pid), 128 + SIGKILL);
+  const CommandResult r = run_command(snakebot_command("evolve --resume " + dir));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // A resume, not a finished run: the kill came mid-run.
+  EXPECT_THAT(r.output, HasSubstr("resuming run " + dir + " at stage "));
+  expect_same_run(long_reference_run(), dir);
 }
 
 // SIGTERM or SIGINT to mpirun itself (Ctrl-C in its terminal): Open MPI's mpirun does not pass
@@ -278,25 +321,31 @@ TEST(Evolve, AWorkerThatDiesEndsTheJobNamingItAndResumeContinues) {
 // resume"). The ranks' SIGTERM is a stop like any other: the master stops at a safe point with a
 // valid checkpoint that log, summary.json and checkpoint name alike, and the resume is the
 // uninterrupted run. A signal to rank 0 instead ends the job with exit 0.
+//
+// Open MPI's mpirun passes the stop on about a second after its own signal, so the run lasts
+// longer: 12 + 60 generations, at least 40 of them to go when mpirun gets the signal (about
+// 1.8 s on 3 ranks on the idle development VM; a generation there costs about 45 ms).
 TEST(Evolve, SigtermOrSigintToMpirunStopsAtASafePointThoughMpirunExitsOne) {
   const std::string base = scratch_dir("mpirun_signals");
-  const std::string set = "--set run.stage1_generations=12 run.stage1_stop=generations";
-  const CommandResult whole = run_command(snakebot_command(evolve(base + "/whole", set)));
+  const std::string set =
+      "--set run.stage1_generations=12 run.stage1_stop=generations run.stage2_generations=60";
+  const int total_rows = 12 + 60;
+  // On 3 ranks, the uninterrupted run the others are compared with (the same on any count).
+  const CommandResult whole = run_command(snakebot_command(evolve(base + "/whole", set), 3));
   ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  ASSERT_EQ(stats_rows(base + "/whole"), total_rows);
   for (const int sig : {SIGTERM, SIGINT, 0}) {
     const std::string dir = base + "/run" + std::to_string(sig);
     const int pid = start_background(snakebot_command(evolve(dir, set), 3), dir + ".log");
-    wait_for_rows(dir, 2);
+    ASSERT_TRUE(wait_for_rows(dir, 2, pid));
+    const int master = find_rank_process(dir, 0);
+    ASSERT_GT(master, 0);
     const auto t0 = std::chrono::steady_clock::now();
-    int exit_code = 0;
-    if (sig != 0) {
-      exit_code = signal_and_wait(pid, sig);
-    } else {
-      const int master = find_rank_process(dir, 0);
-      ASSERT_GT(master, 0);
-      kill(master, SIGTERM);
-      exit_code = wait_for(pid);
-    }
+    if (sig != 0)
+      ASSERT_TRUE(signal_mid_run(master, dir, total_rows, {{pid}, sig}, 40));
+    else
+      ASSERT_TRUE(signal_mid_run(master, dir, total_rows, {{master}, SIGTERM, true}));
+    const int exit_code = wait_for(pid);
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     // Open MPI's mpirun exits 1 after a TERM or INT of its own; MPICH's passes the signal on to
@@ -304,6 +353,7 @@ TEST(Evolve, SigtermOrSigintToMpirunStopsAtASafePointThoughMpirunExitsOne) {
     EXPECT_EQ(exit_code, sig != 0 && SNAKEBOT_MPIEXEC_OPENMPI ? 1 : 0) << "signal " << sig << "\n"
                                                                        << slurp(dir + ".log");
     EXPECT_LT(seconds, 30) << sig;
+    EXPECT_TRUE(interrupted(dir, RunStatus::Stopped, total_rows)) << "signal " << sig;
     const std::string log = slurp(dir + "/log.txt");
     // Open MPI's mpirun sends the ranks TERM whatever it got; MPICH's passes the signal itself.
     const int got = SNAKEBOT_MPIEXEC_OPENMPI || sig == 0 ? SIGTERM : sig;
@@ -312,12 +362,11 @@ TEST(Evolve, SigtermOrSigintToMpirunStopsAtASafePointThoughMpirunExitsOne) {
     EXPECT_THAT(log, HasSubstr("resume with: snakebot evolve --resume " + dir));
     const std::optional<RunSummary> summary = read_summary(dir);
     ASSERT_TRUE(summary.has_value());
-    EXPECT_EQ(summary->status, RunStatus::Stopped);
     const CheckpointState cp = read_checkpoint(dir + "/checkpoint.xml");
     EXPECT_EQ(summary->generation, cp.generation);
     EXPECT_THAT(log, HasSubstr("checkpoint of stage " + std::to_string(stage_number(cp.stage)) +
                                " generation " + std::to_string(cp.generation) + " is valid"));
-    const CommandResult r = run_command(snakebot_command("evolve --resume " + dir, 2));
+    const CommandResult r = run_command(snakebot_command("evolve --resume " + dir, 3));
     ASSERT_EQ(r.exit_code, 0) << r.output;
     expect_same_run(base + "/whole", dir);
   }
@@ -408,9 +457,11 @@ TEST(Evolve, BadConfigsAreExitCodeTwoNamingKeyAndLine) {
 
 TEST(Evolve, BadCheckpointsAreExitCodeTwoAndFallbackIsOnlyOnRequest) {
   const std::string dir = scratch_dir("badcheckpoint") + "/run";
-  const int pid = start_background(snakebot_command(evolve(dir)), dir + ".log");
-  wait_for_rows(dir, 3);
-  signal_and_wait(pid, SIGKILL);
+  const int pid = start_background(snakebot_command(evolve(dir, kLong)), dir + ".log");
+  ASSERT_TRUE(wait_for_rows(dir, 3, pid));
+  ASSERT_TRUE(signal_mid_run(pid, dir, kLongRows, {{pid}, SIGKILL}));
+  EXPECT_EQ(wait_for(pid), 128 + SIGKILL);
+  ASSERT_TRUE(interrupted(dir, RunStatus::Running, kLongRows));
   // Truncate the current checkpoint.
   const std::string text = slurp(dir + "/checkpoint.xml");
   std::ofstream(dir + "/checkpoint.xml", std::ios::trunc) << text.substr(0, text.size() / 2);
@@ -426,7 +477,7 @@ TEST(Evolve, BadCheckpointsAreExitCodeTwoAndFallbackIsOnlyOnRequest) {
   r = run_command(snakebot_command("evolve --resume " + dir + " --fallback-previous"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("falling back to"));
-  expect_same_run(reference_run(), dir);
+  expect_same_run(long_reference_run(), dir);
 }
 
 // The names in a folder, sorted.
@@ -463,10 +514,11 @@ TEST(Evolve, OutIntoAFolderThatIsNotARunIsRefusedAndLeftAlone) {
 // naming the first; the first goes on.
 TEST(Evolve, ARunFolderTakesOneProcessAtATime) {
   const std::string dir = scratch_dir("lock") + "/run";
+  const int total_rows = 40 + 3;
   const int pid = start_background(
       snakebot_command(evolve(dir, "--set run.stage1_generations=40 run.stage1_stop=generations")),
       dir + ".log");
-  wait_for_rows(dir, 1);
+  ASSERT_TRUE(wait_for_rows(dir, 1, pid));
   const CommandResult resume = run_command(snakebot_command("evolve --resume " + dir));
   EXPECT_EQ(resume.exit_code, 2);
   EXPECT_THAT(resume.output,
@@ -475,7 +527,10 @@ TEST(Evolve, ARunFolderTakesOneProcessAtATime) {
   const CommandResult again = run_command(snakebot_command(
       evolve(dir, "--set run.stage1_generations=40 run.stage1_stop=generations"), 2));
   EXPECT_EQ(again.exit_code, 2);
-  EXPECT_EQ(signal_and_wait(pid, SIGTERM), 0);
+  // Still mid-run now, so it held the folder throughout the two attempts.
+  ASSERT_TRUE(signal_mid_run(pid, dir, total_rows, {{pid}, SIGTERM, true}));
+  EXPECT_EQ(wait_for(pid), 0);
+  EXPECT_TRUE(interrupted(dir, RunStatus::Stopped, total_rows));
   // The first wrote the log alone.
   EXPECT_THAT(slurp(dir + "/log.txt"), ::testing::Not(HasSubstr("resuming run")));
   const CommandResult after = run_command(snakebot_command("evolve --resume " + dir));
@@ -518,9 +573,11 @@ TEST(Evolve, ResumeOfAFolderThatHoldsNoRunSaysWhatItIs) {
 // checkpoint's hall. Temporary files of killed writes are removed.
 TEST(Evolve, ResumeRepairsTheFolderFromTheCheckpoint) {
   const std::string dir = scratch_dir("repair") + "/run";
-  const int pid = start_background(snakebot_command(evolve(dir)), dir + ".log");
-  wait_for_rows(dir, 3);
-  signal_and_wait(pid, SIGKILL);
+  const int pid = start_background(snakebot_command(evolve(dir, kLong)), dir + ".log");
+  ASSERT_TRUE(wait_for_rows(dir, 3, pid));
+  ASSERT_TRUE(signal_mid_run(pid, dir, kLongRows, {{pid}, SIGKILL}));
+  EXPECT_EQ(wait_for(pid), 128 + SIGKILL);
+  ASSERT_TRUE(interrupted(dir, RunStatus::Running, kLongRows));
   const std::string config = slurp(dir + "/config.toml");
   fs::remove(dir + "/config.toml");
   std::ofstream(dir + "/hall_of_fame.xml", std::ios::trunc) << "<hall_of_fame";
@@ -536,7 +593,7 @@ TEST(Evolve, ResumeRepairsTheFolderFromTheCheckpoint) {
   for (const std::string& name : names_in(dir))
     EXPECT_EQ(temporary_file_target(name), std::nullopt) << name;
   EXPECT_EQ(slurp(dir + "/config.toml"), config);
-  expect_same_run(reference_run(), dir);
+  expect_same_run(long_reference_run(), dir);
 }
 
 // Killed between its final checkpoint and its final summary.json, a run stayed "running" for
