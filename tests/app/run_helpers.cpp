@@ -47,6 +47,25 @@ CommandResult run_command(const std::string& command) {
   return r;
 }
 
+namespace {
+// The folder under which each command started here has Open MPI's session directory of its own,
+// removed when the test process ends.
+const std::string& mpi_session_base() {
+  struct Base {
+    std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                ("snakebot_test_" + std::to_string(getpid()) + "_mpi_sessions");
+    Base() { std::filesystem::create_directories(dir); }
+    ~Base() {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+  };
+  static const Base base;
+  static const std::string text = base.dir.string();
+  return text;
+}
+}  // namespace
+
 std::string snakebot_command(const std::string& args, int ranks) {
   std::string cmd = std::string(SNAKEBOT_BINARY) + " " + args;
   if (ranks > 0)
@@ -54,7 +73,12 @@ std::string snakebot_command(const std::string& args, int ranks) {
     // (tests/CMakeLists.txt).
     cmd = std::string(SNAKEBOT_MPIEXEC) + " -n " + std::to_string(ranks) + " " +
           SNAKEBOT_MPIEXEC_OVERSUBSCRIBE + " " + cmd;
-  return cmd;
+  // Open MPI 4.1 puts every singleton's session directory of a user at
+  // TMP/ompi.HOST.UID/jf.0/1/0, made by a check then a mkdir and removed when the singleton
+  // ends: two snakebots starting or ending at the same moment (CTest -j, anyone else's tests
+  // under the same account) can make one's MPI_Init fail ("mkdir ... File exists", "orte_init
+  // failed", exit 1). So each command gets a session base of its own: $$, the shell's pid.
+  return "env OMPI_MCA_orte_tmpdir_base=" + mpi_session_base() + "/$$ " + cmd;
 }
 
 int start_background(const std::string& command, const std::string& log_file, bool own_group) {

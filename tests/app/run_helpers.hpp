@@ -23,7 +23,8 @@ struct CommandResult {
 // Runs the shell command, waits for it, captures its output.
 CommandResult run_command(const std::string& command);
 
-// "snakebot ARGS" with the built binary; with ranks > 0 under mpirun -n RANKS --oversubscribe.
+// "snakebot ARGS" with the built binary, with an Open MPI session directory of its own; with
+// ranks > 0 under mpirun -n RANKS --oversubscribe.
 std::string snakebot_command(const std::string& args, int ranks = 0);
 
 // How long, in seconds, a helper below waits before it fails the test: far more than any run of
