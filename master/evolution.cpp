@@ -262,8 +262,8 @@ class Engine {
     return true;
   }
 
-  // pool.xml: each genome with the fitness that ranked it, its recorded fitness and where both
-  // came from.
+  // pool.xml: each genome with the fitness that ranked it and, from the hall of fame, its recorded
+  // fitness and where both came from.
   void write_pool_file(const HandedPool& pool) const {
     std::string seeds;
     for (const std::uint64_t seed : pool.rerun.trial_seeds)
@@ -271,12 +271,13 @@ class Engine {
     std::vector<GenomeRecord> records;
     for (std::size_t k = 0; k < pool.genomes.size(); ++k) {
       GenomeRecord r{pool.genomes[k], pool.fitness[k], {}, std::nullopt};
-      r.label = "stage 1 generation " + std::to_string(pool.generations[k]);
+      // The last generation's pool is written as before issue 21, byte for byte.
       if (config_.pool_from == PoolSource::HallOfFame) {
         r.recorded_fitness = pool.recorded_fitness[k];
-        r.label += "; fitness: " + std::string(aggregate_name(config_.aggregate)) + " of " +
-                   std::to_string(pool.rerun.trial_seeds.size()) +
-                   " trials on the plain, trial seeds " + seeds;
+        r.label = "stage 1 generation " + std::to_string(pool.generations[k]) +
+                  "; fitness: " + std::string(aggregate_name(config_.aggregate)) + " of " +
+                  std::to_string(pool.rerun.trial_seeds.size()) +
+                  " trials on the plain, trial seeds " + seeds;
       }
       records.push_back(std::move(r));
     }

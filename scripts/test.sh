@@ -16,4 +16,6 @@ cmake --build "$build" -j "$jobs"
 # Open MPI refuses root without these (MPICH ignores them).
 if [ "$(id -u)" -eq 0 ]; then export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1; fi
 # shellcheck disable=SC2086
-ctest --test-dir "$build" --output-on-failure -j "$jobs" ${CTEST_ARGS:-}
+# --timeout: the limit of any test that sets none of its own (each of ours does, 60-600 s), so a
+# hang fails with the test's name instead of stalling the run.
+ctest --test-dir "$build" --output-on-failure -j "$jobs" --timeout 900 ${CTEST_ARGS:-}

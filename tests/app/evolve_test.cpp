@@ -107,8 +107,19 @@ TEST(Evolve, FinishesAndWritesTheRunFolder) {
 }
 
 // The smoke run's results, pinned: a change of results anywhere (operators, physics, trials,
-// seeding) shows here and must be explained in its commit.
-const char* const kSmokeDigest = "e8bb6527bd6288b3";
+// seeding) shows here and must be explained in its commit. Issue 21 changed them (the paper scene
+// preset, the pool re-run from the hall of fame); the run of before is pinned too, under the
+// settings that give it back (kEasyV1).
+const char* const kSmokeDigest = "91886e020e87652d";
+const char* const kEasyV1 = "--set scene.preset=\"easy-v1\" run.pool_from=\"last_generation\"";
+const char* const kEasyV1SmokeDigest = "e8bb6527bd6288b3";
+
+TEST(Evolve, TheEasyV1SceneAndLastGenerationPoolGiveTheRunOfBefore) {
+  const std::string dir = scratch_dir("easy_v1") + "/run";
+  const CommandResult r = run_command(snakebot_command(evolve(dir, kEasyV1)));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(results_digest(dir), kEasyV1SmokeDigest);
+}
 
 TEST(Evolve, IdenticalForOneTwoThreeAndFourRanks) {
   EXPECT_EQ(results_digest(reference_run()), kSmokeDigest);

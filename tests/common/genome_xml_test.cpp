@@ -511,9 +511,9 @@ TEST(GenomeXmlRules, RootAttributes) {
   EXPECT_EQ(
       read_error(document("<time/>", "<adf/>", lrf, R"(version="2" fitness="-3.5" label="x")")),
       "");
-  EXPECT_READ_ERROR(
-      document("<time/>", "<adf/>", lrf, R"(version="2" colour="red")"), 2,
-      "<genome> has an unexpected attribute colour (allowed: version, fitness, label, recorded_fitness)");
+  EXPECT_READ_ERROR(document("<time/>", "<adf/>", lrf, R"(version="2" colour="red")"), 2,
+                    "<genome> has an unexpected attribute colour (allowed: version, fitness, "
+                    "label, recorded_fitness)");
   EXPECT_READ_ERROR(document("<time/>", "<adf/>", lrf, R"(version="2" fitness="good")"), 2,
                     "<genome> attribute fitness=\"good\" is not a decimal number");
   EXPECT_READ_ERROR(document("<time/>", "<adf/>", lrf, R"(version="2" fitness="inf")"), 2,

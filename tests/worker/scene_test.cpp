@@ -85,9 +85,9 @@ TEST(Scene, RoughTerrainIsFixedByTheMapSeed) {
   const auto a = rough_boxes(make_scene_layout(def, corridor(Terrain::Rough, 7)));
   const auto b = rough_boxes(make_scene_layout(def, corridor(Terrain::Rough, 7)));
   const auto c = rough_boxes(make_scene_layout(def, corridor(Terrain::Rough, 8)));
-  ASSERT_EQ(a.size(), 90u);
+  ASSERT_EQ(a.size(), static_cast<std::size_t>(def.scene.rough_box_count));
   EXPECT_EQ(a, b);
-  ASSERT_EQ(c.size(), 90u);
+  ASSERT_EQ(c.size(), static_cast<std::size_t>(def.scene.rough_box_count));
   EXPECT_NE(a, c);
   EXPECT_TRUE(rough_boxes(make_scene_layout(def, corridor(Terrain::Smooth, 7))).empty());
   const SceneLayout l = make_scene_layout(def, corridor(Terrain::Rough, 7));

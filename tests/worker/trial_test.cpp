@@ -172,20 +172,28 @@ TEST_F(TrialTest, IsDeterministic) {
   EXPECT_NE(runner.run(testing::sidewinder(), TrialSpec{spec.scene, 6}).pose_hash, first.pose_hash);
 }
 
+// The pinned final pose of the sidewinder's 2 s trial in the default (paper preset) rough
+// corridor, map seed 1, trial seed 2.
+constexpr std::uint64_t kPaperPoseHash = 0x2b63415668bc7014ULL;
+
 // A fixed hash of the final poses: any change to the model, the solver settings or the build
 // flags that alters trajectories shows here (update the constant deliberately, with the reason).
 TEST_F(TrialTest, FinalPoseHashIsFixed) {
+  const TrialSpec rough{SceneSpec{SceneKind::Corridor, Terrain::Rough, 1}, 2};
   TrialRunner runner(short_trial(2.0));
-  const TrialResult r = runner.run(testing::sidewinder(),
-                                   TrialSpec{SceneSpec{SceneKind::Corridor, Terrain::Rough, 1}, 2});
+  EXPECT_EQ(runner.run(testing::sidewinder(), rough).pose_hash, kPaperPoseHash)
+      << std::hex << runner.run(testing::sidewinder(), rough).pose_hash;
+  // The easy-v1 preset is the corridor of every experiment before issue 21: the hash pinned then.
+  SimDef v1 = short_trial(2.0);
+  v1.scene = scene_def(ScenePreset::EasyV1);
+  const TrialResult r = TrialRunner(v1).run(testing::sidewinder(), rough);
   EXPECT_EQ(r.pose_hash, 0x5c9733e65b5c048aULL) << std::hex << r.pose_hash;
   // The scene before the lid came off (closed lid, 25 cm walls) gives the hash pinned then: the
   // height and escape checks only watch the trajectory.
-  SimDef old_scene = short_trial(2.0);
+  SimDef old_scene = v1;
   old_scene.scene.wall_height_m = 0.25;
   old_scene.scene.lid = CorridorLid::Closed;
-  const TrialResult before = TrialRunner(old_scene).run(
-      testing::sidewinder(), TrialSpec{SceneSpec{SceneKind::Corridor, Terrain::Rough, 1}, 2});
+  const TrialResult before = TrialRunner(old_scene).run(testing::sidewinder(), rough);
   EXPECT_EQ(before.pose_hash, 0xb13d94454cdfe315ULL) << std::hex << before.pose_hash;
 }
 
