@@ -87,7 +87,8 @@ std::string trial_json(const TrialResult& r, std::uint64_t seed) {
                 std::string(name(r.status)).c_str());
   char exit[48] = "null";
   if (r.exit_time_s) std::snprintf(exit, sizeof exit, "%.17g", *r.exit_time_s);
-  char hash[80];
+  // Sized for the longest output: 24 digits of %.17g, 16 of the hash and the keys.
+  char hash[128];
   std::snprintf(hash, sizeof hash, ", \"exit_time_s\": %s, \"pose_hash\": \"%016" PRIx64 "\"}",
                 exit, r.pose_hash);
   return buf + json_string(r.message) + hash;

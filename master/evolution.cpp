@@ -250,7 +250,9 @@ class Engine {
         "{} {:.2f} to {:.2f}{}, from generation(s) {}, written to pool.xml",
         s_.generation, stage1_end(), s_.pool.size(), pool_shortfall(),
         rerun ? "the hall of fame" : "the last generation",
-        rerun ? "mean of " + std::to_string(config_.pool_trials) + " fresh plain trials"
+        rerun ? (config_.pool_trials == 1
+                     ? std::string("fitness in 1 fresh plain trial")
+                     : "mean of " + std::to_string(config_.pool_trials) + " fresh plain trials")
               : std::string("fitness"),
         pool.fitness.empty() ? 0.0 : pool.fitness.front(),
         pool.fitness.empty() ? 0.0 : pool.fitness.back(),

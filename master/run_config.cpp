@@ -77,7 +77,7 @@ RunConfig read_run_config(const toml::table& table, const std::string& source) {
       run.choice("pool_from", PoolSource::HallOfFame,
                  {{pool_source_name(PoolSource::HallOfFame), PoolSource::HallOfFame},
                   {pool_source_name(PoolSource::LastGeneration), PoolSource::LastGeneration}});
-  c.pool_trials = static_cast<std::uint32_t>(run.integer("pool_trials", 5, 1, 1000));
+  c.pool_trials = static_cast<std::uint32_t>(run.integer("pool_trials", 1, 1, 1000));
   run.finish();
 
   TableReader fit = root.sub("fitness");

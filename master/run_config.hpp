@@ -52,7 +52,7 @@ struct RunConfig {
   std::string seed_pool;                      // a pool file: skip stage 1 and seed stage 2 from it
   std::uint32_t hall_of_fame = 10;            // distinct genomes kept per stage in the hall of fame
   PoolSource pool_from = PoolSource::HallOfFame;  // where stage 1's pool comes from
-  std::uint32_t pool_trials = 5;  // fresh trials each pool candidate is re-run on (HallOfFame)
+  std::uint32_t pool_trials = 1;  // fresh trials each pool candidate is re-run on (HallOfFame)
 
   // [fitness]
   int trials = 1;  // trials per genome (N); 1 reproduces the paper

@@ -108,9 +108,9 @@ TEST(Evolve, FinishesAndWritesTheRunFolder) {
 
 // The smoke run's results, pinned: a change of results anywhere (operators, physics, trials,
 // seeding) shows here and must be explained in its commit. Issue 21 changed them (the paper scene
-// preset, the pool re-run from the hall of fame); the run of before is pinned too, under the
-// settings that give it back (kEasyV1).
-const char* const kSmokeDigest = "91886e020e87652d";
+// preset, the pool re-run from the hall of fame; then run.pool_trials 5 -> 1 by its measurement);
+// the run of before is pinned too, under the settings that give it back (kEasyV1).
+const char* const kSmokeDigest = "d0a841a8327329a7";
 const char* const kEasyV1 = "--set scene.preset=\"easy-v1\" run.pool_from=\"last_generation\"";
 const char* const kEasyV1SmokeDigest = "e8bb6527bd6288b3";
 

@@ -99,8 +99,9 @@ int rough_captions_on_their_own_map(const std::string& out) {
 
 TEST(Report, Figure6ReproducesTheEvolutionFitnessOfEachBestRun) {
   const std::string out = scratch_dir("report_fig6") + "/exp";
-  // The defaults: fresh trial seeds and map every generation.
-  expect_figure6_reproduces_the_best(out, "");
+  // The default trial policies: fresh trial seeds and map every generation. Rough terrain from
+  // generation 0 on, so that every best genome is found on a rough corridor of its own.
+  expect_figure6_reproduces_the_best(out, " --set 'set.\"fitness.curriculum\"=\"rough\"'");
   EXPECT_GT(rough_captions_on_their_own_map(out), 0)
       << "some best genome was found on the rough corridor";
 
@@ -123,7 +124,9 @@ TEST(Report, Figure6ReproducesTheBestUnderEveryTrialPolicy) {
                                      " --set 'set.\"fitness.trial_seeds\"=\"stage\"' --set "
                                      "'set.\"fitness.map\"=\"fixed\"'");
   EXPECT_THAT(slurp(base + "/stage/report/report.md"), HasSubstr("(ok), map seed 1, trial seed "));
-  expect_figure6_reproduces_the_best(base + "/run", " --set 'set.\"fitness.map\"=\"run\"'");
+  expect_figure6_reproduces_the_best(base + "/run",
+                                     " --set 'set.\"fitness.map\"=\"run\"' --set "
+                                     "'set.\"fitness.curriculum\"=\"rough\"'");
   EXPECT_GT(rough_captions_on_their_own_map(base + "/run"), 0)
       << "some best genome was found on the rough corridor";
 }
