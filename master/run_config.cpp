@@ -123,7 +123,7 @@ RunConfig read_run_config(const toml::table& table, const std::string& source) {
     root.fail(table.contains("experiment") ? "experiment" : "arms",
               "belongs to an experiment design, not a run config: run the design with "
               "`snakebot experiment --config " +
-                  source + "`, or give `evolve` a run config such as configs/gt.toml");
+                  source + "`, or pass this command a run config such as configs/gt.toml");
   root.finish();
   c.effective = root.effective();
   if (toml::table* effective_run = c.effective["run"].as_table())
