@@ -42,6 +42,7 @@ struct ReportArgs {
   bool quiet = false;
   bool progress = false;  // the progress line even when stderr is not a terminal
   std::string figure6_map = "evolution";
+  std::string figure5_x = "generations";
 };
 
 // The simulation settings the workers serve: those of the first finished run whose config.toml
@@ -120,6 +121,8 @@ int run_report(const ReportArgs& args, const MpiEnvironment& mpi) {
         options.rendering =
             args.no_render ? report::Rendering::ScriptsOnly : report::Rendering::Render;
         options.design = design;
+        options.figure5_x = args.figure5_x == "evaluations" ? report::Figure5X::Evaluations
+                                                            : report::Figure5X::Generations;
         const fs::path out = args.out.empty() ? fs::path(args.dir) / "report" : fs::path(args.out);
         report::SimulationOptions sim;
         sim.robustness_trials = args.robustness;
@@ -230,13 +233,18 @@ void add_report_command(CLI::App& app, CommandRun& run, MpiSession& mpi) {
                   "Figure 6 on the run's own map, as evolved (evolution), or on unseen map 0")
       ->transform(CLI::IsMember({"evolution", "unseen"}, CLI::ignore_case))
       ->capture_default_str();
+  cmd->add_option("--figure5-x", args->figure5_x,
+                  "Figure 5's x axis: the generation within each stage, or the cumulative "
+                  "evaluations (both stages, so the two-stage arms pay for their stage 1)")
+      ->transform(CLI::IsMember({"generations", "evaluations"}, CLI::ignore_case))
+      ->capture_default_str();
   cmd->callback([&run, &mpi, args, cmd] {
     if (args->dir.empty() && args->run_dir.empty())
       throw CLI::ValidationError("report", "needs an experiment folder DIR or --run RUN_DIR");
     // The options of an experiment's report only.
     if (!args->run_dir.empty())
       for (const char* name : {"--population", "--z", "--robustness", "--report-seed",
-                               "--no-figure6", "--figure6-map"})
+                               "--no-figure6", "--figure6-map", "--figure5-x"})
         if (cmd->count(name) > 0)
           throw CLI::ValidationError(name, std::string("applies to an experiment's report (DIR), "
                                                        "not to --run"));

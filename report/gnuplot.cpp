@@ -117,28 +117,30 @@ std::string legend_plot(const std::vector<LegendEntry>& entries, std::size_t per
   const std::size_t rows = std::max<std::size_t>(1, (entries.size() + per_row - 1) / per_row);
   const double column = 0.98 / static_cast<double>(per_row);
   const auto point = [](double x, double y) { return number(x) + "," + number(y); };
+  // The sample's length, in the legend's width: about a quarter inch whatever the columns.
+  const double sample = per_row >= 3 ? 0.04 : per_row == 2 ? 0.06 : 0.09;
   std::string s = "unset border\nunset tics\nunset xlabel\nunset ylabel\nunset title\n";
   s += "unset key\nunset label\nunset arrow\nunset object\nset xrange [0:1]\nset yrange [0:1]\n";
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const LegendEntry& e = entries[i];
-    // In the legend plot's own coordinates, 0..1 both ways: the sample from x to x + 0.04.
+    // In the legend plot's own coordinates, 0..1 both ways: the sample from x to x + sample.
     const double x = 0.02 + column * static_cast<double>(i % per_row);
     const double y = 1.0 - (static_cast<double>(i / per_row) + 0.5) / static_cast<double>(rows);
     const std::string colour = " lc rgb '" + e.colour + "'";
     switch (e.sample) {
       case LegendSample::Box:
         s += "set object rect from " + point(x, y - 0.2 / rows) + " to " +
-             point(x + 0.04, y + 0.2 / rows) + " fc rgb '" + e.colour + "' fs solid noborder\n";
+             point(x + sample, y + 0.2 / rows) + " fc rgb '" + e.colour + "' fs solid noborder\n";
         break;
       case LegendSample::Line:
-        s += "set arrow from " + point(x, y) + " to " + point(x + 0.04, y) + " nohead " + e.style +
-             colour + "\n";
+        s += "set arrow from " + point(x, y) + " to " + point(x + sample, y) + " nohead " +
+             e.style + colour + "\n";
         break;
       case LegendSample::Point:
-        s += "set label '' at " + point(x + 0.02, y) + " point " + e.style + colour + "\n";
+        s += "set label '' at " + point(x + sample / 2, y) + " point " + e.style + colour + "\n";
         break;
     }
-    s += "set label " + gnuplot_quote(e.text) + " at " + point(x + 0.05, y) +
+    s += "set label " + gnuplot_quote(e.text) + " at " + point(x + sample + 0.01, y) +
          " left noenhanced font ',7'\n";
   }
   return s + "plot NaN notitle\n";

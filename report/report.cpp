@@ -662,7 +662,8 @@ ReportResult write_report(const ExperimentFolder& found, const fs::path& out_dir
   write_text_file(out_dir / "mann_whitney.csv", pairwise_csv(tests));
   write_text_file(out_dir / "effort.csv", effort_csv(stats));
   write_text_file(out_dir / "runs.csv", runs_csv(ex, options));
-  result.figure5 = write_figure5(ex, out_dir, options.rendering, options.success_threshold);
+  result.figure5 =
+      write_figure5(ex, out_dir, options.rendering, options.success_threshold, options.figure5_x);
 
   const std::string threshold = fmt("%g", options.success_threshold);
   std::string md = "# Experiment report\n\n";
@@ -719,17 +720,27 @@ ReportResult write_report(const ExperimentFolder& found, const fs::path& out_dir
   else
     md += "Figure 5 was not rendered: " + result.figure5.message + "\n\n";
   md +=
-      "Panels in the paper's order: each approach's corridor stage, and (after the first) stage 1 "
-      "(sensorless, on the plain) of the two-stage approaches, their colours as in the legend. "
-      "Thin lines: the best fitness of every run by generation (dashed: unfinished runs, outside "
-      "the means); thick: the mean over finished runs (a run that stopped early at the target "
-      "keeps its last value); triangles: the generation at which a run's corridor got its rough "
-      "terrain (its best fitness then); dashed line: fitness " +
+      "Panels in the paper's order: canonical GP's corridor, stage 1 (sensorless, on the plain) "
+      "of the two-stage approaches, then their corridor stages (other arms after), their colours "
+      "as in the legend; with an odd number of panels the legend takes the last cell. Against " +
+      std::string(options.figure5_x == Figure5X::Evaluations
+                      ? "the cumulative evaluations (genome × trial fitness values; over both "
+                        "stages, so a corridor stage after a stage 1 starts where it ended)"
+                      : "the generation, from 0 within each stage") +
+      ". Thick: the median over finished runs of the **best fitness so far** (the running maximum "
+      "of each generation's best), in its interquartile band; dashed: the median **best of "
+      "generation**; a run that stopped early at the target keeps its last values. Thin and "
+      "light: every run's best so far (dashed: unfinished runs, outside the medians); triangles: "
+      "where a run's corridor got its rough terrain; dashed line: fitness " +
       threshold +
-      ". The corridor panels share one fitness range. Generations count from 0 within each stage. "
-      "Data: `fig5_stage<S>_<approach>.dat` (generation, mean, one column per run), "
-      "`fig5_stage2_<approach>_rough.dat` (generation, fitness, column of the run), script "
-      "`fig5.gp`.\n\n";
+      ". The corridor panels end at fitness 120, the exit, where a corridor trial ends (an open "
+      "exit's higher values are drawn at 120, and the panel says how many runs have them); stage "
+      "1, "
+      "on the plain, goes up to 120 or its highest upper quartile, runs above drawn at the top. "
+      "Data: `fig5_stage<S>_<approach>.dat` (x, the quartiles of best so far, the median best of "
+      "generation, the runs counted, then one column per run), "
+      "`fig5_stage<S>_<approach>_rough.dat` "
+      "(x, best so far, column of the run), script `fig5.gp`.\n\n";
 
   md += "## Best genomes\n\n";
   md += best_genomes_markdown(ex, extras.best_genomes, options);

@@ -32,7 +32,8 @@ struct ReportOptions {
   double effort_z = 0.99;            // wanted probability of success for Koza's effort
   std::optional<int> population;     // M; overrides population_size of the runs' config.toml
   Rendering rendering = Rendering::Render;
-  std::optional<DesignedRuns> design;  // none: count against the run folders found
+  std::optional<DesignedRuns> design;          // none: count against the run folders found
+  Figure5X figure5_x = Figure5X::Generations;  // Figure 5 against generations or evaluations
 };
 
 // The experiment folder as the report sees it: with a design, its arms in the design's order

@@ -230,21 +230,23 @@ TEST_F(ReportTest, TheReportTakesTheRobustValueFromTheReEvaluation) {
   EXPECT_EQ(plain.find("On the robust value ("), std::string::npos);
 }
 
-TEST_F(ReportTest, Figure5DataHoldsEveryRunAndTheMean) {
+TEST_F(ReportTest, Figure5DataHoldsEveryRunAndTheQuartiles) {
   const ExperimentFolder ex = read_experiment_folder(dir_);
   write_figure5(ex, dir_ / "report", Rendering::ScriptsOnly);
   std::istringstream data(slurp(dir_ / "report" / "fig5_stage2_gt.dat"));
   std::string header, line;
   std::getline(data, header);
-  EXPECT_EQ(header, "# generation mean_of_finished finished:3 unfinished:0");
+  EXPECT_EQ(header,
+            "# generation best_so_far_q1 best_so_far_median best_so_far_q3 "
+            "best_of_generation_median runs then best_so_far of each run: finished:3 unfinished:0");
   std::vector<std::string> lines;
   while (std::getline(data, line))
     lines.push_back(line);
   ASSERT_EQ(lines.size(), 4u);
   // Generation 3: runs 0 and 1 at their last value, run 2 (ended at generation 2) carried
-  // forward in the mean but not drawn: mean (90 + 110 + 125) / 3.
-  EXPECT_EQ(lines[3], "3 108.333 90 110 NaN");
-  EXPECT_EQ(lines[0], "0 10 10 10 10");
+  // forward in the quartiles of 90, 110, 125 but not drawn.
+  EXPECT_EQ(lines[3], "3 100 110 117.5 110 3 90 110 NaN");
+  EXPECT_EQ(lines[0], "0 10 10 10 10 3 10 10 10");
 }
 
 TEST_F(ReportTest, Figure5RendersAPngWithGnuplot) {
@@ -297,14 +299,16 @@ TEST_F(ReportTest, PartialExperimentIsSaidSoAndLeavesUnfinishedRunsOut) {
       << md;
   EXPECT_NE(md.find("| canonical | run-04 | unreadable | — |"), std::string::npos) << md;
   EXPECT_NE(md.find("summary.json:1: "), std::string::npos) << md;
-  // Unfinished runs are drawn (dashed) but stay out of the mean.
+  // Unfinished runs are drawn (dashed) but stay out of the quartiles (3 runs counted).
   std::istringstream data(slurp(dir_ / "report" / "fig5_stage2_gt.dat"));
   std::string header;
   std::getline(data, header);
-  EXPECT_EQ(header, "# generation mean_of_finished finished:3 unfinished:2");
+  EXPECT_EQ(header,
+            "# generation best_so_far_q1 best_so_far_median best_so_far_q3 "
+            "best_of_generation_median runs then best_so_far of each run: finished:3 unfinished:2");
   std::string first;
   std::getline(data, first);
-  EXPECT_EQ(first, "0 10 10 10 10 10 5");
+  EXPECT_EQ(first, "0 10 10 10 10 3 10 10 10 10 5");
   const std::string runs = slurp(dir_ / "report" / "runs.csv");
   EXPECT_NE(runs.find("\ngt,03,running,0,150,"), std::string::npos) << runs;
 }
