@@ -756,12 +756,17 @@ ReportResult write_report(const ExperimentFolder& found, const fs::path& out_dir
     else if (extras.figure6_stacked)
       md += "`fig6.gp` not rendered: " + extras.figure6_stacked->message + "\n\n";
     md += extras.figure6_note +
-          " Seen from above, one x range for all panels (a metre as long across as along): the "
-          "centre of mass (thick) and the central segment (segment 7, thin) over the walls, the "
-          "two groups of tall boxes and the rough terrain's small boxes; a circle at the start, "
-          "a square at the end, a dot every " +
+          " Seen from above, one x range for all panels, the corridor's to 0.3 m past its exit "
+          "(a metre as long across as along): the centre of mass (thick, black) and the central "
+          "segment (segment 7, thin) over the walls (grey), the two groups of tall boxes (blue) "
+          "and the rough terrain's small boxes (brown), the replay page's colours; dashed green "
+          "where fitness reaches 100, red at the exit (120); a circle at the start, a square at "
+          "the end, a dot every " +
           fmt("%g", time_mark_interval(16.0)) +
-          " s on the centre of mass's path labelled with its time in seconds. Data: "
+          " s on the centre of mass's path labelled with its time in seconds (one label for a "
+          "span where the bot lingers, \"4–12\"). A bot that leaves the corridor by an open exit "
+          "is cut at the edge, a triangle where it leaves; its title says when and where it "
+          "ended. Data: "
           "`fig6_<approach>.dat` (time, centre of mass x y, segment 7 x y; metres), "
           "`fig6_<approach>_map.dat`. The trials, with their seeds:\n\n";
   }

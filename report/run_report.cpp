@@ -132,8 +132,9 @@ RunReportResult write_run_report(const fs::path& run_dir, const fs::path& out_di
     md += buf;
     md +=
         "Seen from above: the centre of mass (thick) and the central segment (thin) over the "
-        "walls, tall boxes and small boxes; a circle at the start, a square at the end, a dot "
-        "every " +
+        "walls, tall boxes and small boxes (the replay page's colours), fitness 100 dashed "
+        "green and the exit red; a circle at the start, a square at the end (a triangle where "
+        "the bot leaves the corridor, if it does), a dot every " +
         fmt("%g", time_mark_interval(t.rows.empty() ? 0.0 : t.rows.back().time_s)) +
         " s labelled with its time in seconds. Data: `trajectory.dat` (time, centre of mass x y, "
         "segment 7 x y; metres), `trajectory_map.dat`.\n\n";

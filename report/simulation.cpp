@@ -254,6 +254,9 @@ BestRerun rerun_best_genome(const fs::path& dir, ReportEvaluator& evaluator) {
   return out;
 }
 
+// How far beyond the exit Figure 6 shows the corridor, m.
+constexpr double kBeyondExitM = 0.3;
+
 TrajectoryPanel trajectory_panel(const std::string& name, const std::string& title,
                                  const ReplayTrial& trial) {
   TrajectoryPanel panel;
@@ -266,13 +269,19 @@ TrajectoryPanel trajectory_panel(const std::string& name, const std::string& tit
   MapDrawing& map = panel.map;
   const double half = 0.5 * layout.width_m;
   map.x_min = -trial.def.scene.wall_thickness_m;
-  map.x_max = layout.exit_x_m;
+  // A little beyond the exit, so that its line and a bot ending on it show whole.
+  map.x_max = layout.exit_x_m + kBeyondExitM;
   map.y_min = -half - trial.def.scene.wall_thickness_m;
   map.y_max = half + trial.def.scene.wall_thickness_m;
+  map.exit_x = layout.exit_x_m;
+  map.fitness100_x = layout.start_x_m + layout.way_m() * 100.0 / 120.0;
   for (const BoxSpec& b : layout.boxes)
     map.obstacles.push_back(
         {classify(b, layout), b.centre_x_m, b.centre_y_m, b.size_x_m, b.size_y_m, b.yaw_rad});
-  // A bot that left the corridor (it has an open exit) stays in the picture.
+  // The corridor is the picture: a bot that leaves it by an open exit is cut at the edge (and the
+  // figure says where it went), so that it does not shrink the other panels. The plain has no
+  // edge: the path is the picture.
+  if (layout.kind == SceneKind::Corridor) return panel;
   for (const TrajectorySample& p : panel.trajectory) {
     map.x_max = std::max({map.x_max, p.com_x + 0.05, p.central_x + 0.05});
     map.x_min = std::min({map.x_min, p.com_x - 0.05, p.central_x - 0.05});

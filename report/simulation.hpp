@@ -114,8 +114,10 @@ SimDef run_sim_def(const RunFolder& run);
 TrialSpec unseen_corridor_trial(const UnseenTrial& t);
 
 // A recorded trial as a Figure 6 panel named `name` with `title`: the centre of mass and segment 7
-// seen from above, over the trial's map (walls, tall boxes, the rough terrain's boxes), the area
-// shown widened to any point the bot reached outside the corridor.
+// seen from above, over the trial's map (walls, tall boxes, the rough terrain's boxes), with the
+// exit and the line of fitness 100. The area shown: in the corridor the corridor itself, from its
+// closed end to 0.3 m beyond its exit (a bot that leaves it is cut at the edge); on the plain the
+// path's own extent.
 TrajectoryPanel trajectory_panel(const std::string& name, const std::string& title,
                                  const ReplayTrial& trial);
 

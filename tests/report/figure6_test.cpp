@@ -1,16 +1,20 @@
 // Figure 6's drawing: the data files, one x range for all panels, plots as high as their area's
-// aspect (no wasted margin), small boxes drawn under tall ones, a legend of what is drawn only,
-// start, end and time marks, panel titles without seeds, PNG and PDF (or SVG).
+// aspect (no wasted margin), small boxes drawn under tall ones, the replay page's colours, the
+// exit and fitness 100, a legend of what is drawn only, start, end and time marks (labels thinned
+// where the bot lingers), titles clear of the tics above, a wandering bot cut at the corridor,
+// panel titles without seeds, PNG and PDF (or SVG).
 #include "report/figure6.hpp"
 #include "support/files.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 #include "common/errors.hpp"
 
@@ -40,12 +44,18 @@ TrajectoryPanel panel(const std::string& name, double length, bool small_boxes) 
   p.map.x_max = length;
   p.map.y_min = -0.1;
   p.map.y_max = 0.7;
+  p.map.exit_x = length - 0.3;
+  p.map.fitness100_x = (length - 0.3) * 100 / 120;
   p.map.obstacles = {{ObstacleKind::Wall, 1.65, -0.05, 3.7, 0.1, 0.0},
                      {ObstacleKind::Wall, 1.65, 0.65, 3.7, 0.1, 0.0},
                      {ObstacleKind::TallBox, 1.1, 0.12, 0.2, 0.24, 0.0}};
   if (small_boxes)
     p.map.obstacles.push_back({ObstacleKind::SmallBox, 1.1, 0.1, 0.04, 0.04, std::numbers::pi / 4});
   return p;
+}
+
+std::size_t count_lines(const std::string& text) {
+  return static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
 }
 
 double number_after(const std::string& text, const std::string& key) {
@@ -148,7 +158,7 @@ TEST_F(Figure6Test, OneXRangeForEveryPanelAndNoWastedMargin) {
     EXPECT_NEAR((r - l) * width_in / ((t - b) * height_in), 7.5 / 0.8, 0.01) << name;
     // No room above and below the plots beyond their titles, tic labels and the legend (the
     // plots are 0.66 in high; the figure was 2.5 in high for one panel before).
-    EXPECT_LT(height_in, std::string(name) == "fig6.gp" ? 3.2 : 2.0) << name;
+    EXPECT_LT(height_in, std::string(name) == "fig6.gp" ? 3.2 : 2.1) << name;
   }
   const std::string stacked = slurp(dir_ / "fig6.gp");
   EXPECT_NE(stacked.find("set title '(a) fig6_a run-00: fitness 99.0'"), std::string::npos);
@@ -156,6 +166,162 @@ TEST_F(Figure6Test, OneXRangeForEveryPanelAndNoWastedMargin) {
   // One legend, with the small boxes one panel has.
   EXPECT_EQ(stacked.find("'centre of mass'"), stacked.rfind("'centre of mass'"));
   EXPECT_NE(stacked.find("'small boxes'"), std::string::npos);
+}
+
+// The colours of the replay page (report/replay/viewer.js), so that the figure and the 3D view
+// read alike: walls, tall boxes and the rough terrain's boxes, the exit and the line of fitness
+// 100, both drawn where the map has them.
+TEST_F(Figure6Test, ExitFitness100AndObstaclesInTheReplayPagesColours) {
+  const std::string js = slurp(fs::path(SNAKEBOT_SOURCE_DIR) / "report/replay/viewer.js");
+  const auto hex = [&](const std::string& key) {
+    const std::size_t at = js.find(key);
+    EXPECT_NE(at, std::string::npos) << key;
+    return at == std::string::npos ? std::string() : "#" + js.substr(at + key.size(), 6);
+  };
+  const std::string wall = hex("wall: 0x"), tall = hex("tall_box: 0x"), rough = hex("rough: 0x");
+  const std::string fitness100 = hex("way_m * 100 / 120, 0x"), exit = hex("exit_x_m, 0x");
+  write_trajectory_figures(dir_, {panel("fig6_gt", 3.5, true)}, Rendering::ScriptsOnly);
+  const std::string gp = slurp(dir_ / "fig6_gt.gp");
+  const std::vector<std::pair<std::string, std::string>> kinds = {
+      {"0", wall}, {"1", tall}, {"2", rough}};
+  for (const auto& [index, colour] : kinds)
+    EXPECT_NE(gp.find("'fig6_gt_map.dat' index " + index + " with filledcurves closed fc rgb '" +
+                      colour + "'"),
+              std::string::npos)
+        << index << " " << colour << "\n"
+        << gp;
+  // Vertical lines at the exit (x = 3.2 m) and at fitness 100 (100/120 of the way), across the
+  // plot.
+  EXPECT_NE(gp.find("set arrow from first 3.200000, graph 0 to first 3.200000, graph 1 nohead "
+                    "front lw 1.5 lc rgb '" +
+                    exit + "'"),
+            std::string::npos)
+      << gp;
+  EXPECT_NE(gp.find("set arrow from first 2.666667, graph 0 to first 2.666667, graph 1 nohead "
+                    "front lw 1.2 dt 2 lc rgb '" +
+                    fitness100 + "'"),
+            std::string::npos)
+      << gp;
+  for (const char* entry : {"'exit (fitness 120)'", "'fitness 100'"})
+    EXPECT_NE(gp.find(entry), std::string::npos) << entry;
+
+  // A map without them (the plain) draws neither, nor names them.
+  TrajectoryPanel plain = panel("plain", 3.5, false);
+  plain.map.exit_x.reset();
+  plain.map.fitness100_x.reset();
+  write_trajectory_figures(dir_, {plain}, Rendering::ScriptsOnly);
+  const std::string none = slurp(dir_ / "plain.gp");
+  EXPECT_EQ(none.find("set arrow from first"), std::string::npos);
+  EXPECT_EQ(none.find("'fitness 100'"), std::string::npos);
+}
+
+// All panels share the x range: its tic labels only under the last plot, so that no title sits
+// on the tic labels of the plot above it; between two plots, the title's band and the tic marks.
+TEST_F(Figure6Test, TitlesClearOfTheTicksAbove) {
+  const std::vector<TrajectoryPanel> panels = {
+      panel("fig6_a", 3.5, true), panel("fig6_b", 3.5, false), panel("fig6_c", 3.5, false)};
+  write_trajectory_figures(dir_, panels, Rendering::ScriptsOnly);
+  write_stacked_trajectory_figure(dir_, "fig6", panels, Rendering::ScriptsOnly);
+  const std::string gp = slurp(dir_ / "fig6.gp");
+  std::vector<std::size_t> titles;
+  for (std::size_t at = gp.find("set title '("); at != std::string::npos;
+       at = gp.find("set title '(", at + 1))
+    titles.push_back(at);
+  ASSERT_EQ(titles.size(), 3u) << gp;
+  for (std::size_t i = 0; i < titles.size(); ++i) {
+    const std::size_t end = i + 1 < titles.size() ? titles[i + 1] : gp.find("unset border");
+    const std::string panel_commands = gp.substr(titles[i], end - titles[i]);
+    EXPECT_NE(
+        panel_commands.find(i + 1 < titles.size() ? "set format x ''\n" : "set format x '%g'\n"),
+        std::string::npos)
+        << i << "\n"
+        << panel_commands;
+  }
+  // From a plot's bottom to the next one's top, at least the title's 0.3 in (in the PNG's 150
+  // pixels per inch).
+  const std::size_t size_at = gp.find(" size ", gp.find("set terminal png"));
+  const double height_in = std::atof(std::strchr(gp.c_str() + size_at + 6, ',') + 1) / kPngDpi;
+  std::vector<double> t, b;
+  for (std::size_t at = gp.find("set tmargin at screen "); at != std::string::npos;
+       at = gp.find("set tmargin at screen ", at + 1))
+    t.push_back(std::atof(gp.c_str() + at + 22));
+  for (std::size_t at = gp.find("set bmargin at screen "); at != std::string::npos;
+       at = gp.find("set bmargin at screen ", at + 1))
+    b.push_back(std::atof(gp.c_str() + at + 22));
+  ASSERT_EQ(t.size(), 4u) << "three plots and the legend";
+  for (std::size_t i = 0; i + 1 < 3; ++i)
+    EXPECT_GE((b[i] - t[i + 1]) * height_in, 0.35) << i;
+}
+
+// A bot that lingers has its time marks on one spot: one label names the span ("4–12"), the dots
+// all stay; no two labels overlap.
+TEST_F(Figure6Test, TimeLabelsAreThinnedWhereTheBotLingers) {
+  TrajectoryPanel p = panel("fig6_gt", 3.5, false);
+  for (TrajectorySample& s : p.trajectory) {
+    // 0.2 m/s until 4 s, still until 12 s, then on.
+    const double moving = s.time_s < 4 ? s.time_s : s.time_s < 12 ? 4 : s.time_s - 8;
+    s.com_x = s.central_x = 0.2 * moving;
+    s.com_y = s.central_y = 0.3;
+  }
+  write_trajectory_figures(dir_, {p}, Rendering::ScriptsOnly);
+  const std::string gp = slurp(dir_ / "fig6_gt.gp");
+  const auto block = [&](const std::string& name) {
+    const std::size_t from = gp.find("$p0_" + name + " << EOD\n");
+    EXPECT_NE(from, std::string::npos) << name;
+    const std::size_t start = gp.find('\n', from) + 1;
+    return gp.substr(start, gp.find("EOD\n", start) - start);
+  };
+  EXPECT_EQ(count_lines(block("marks")), 7u) << "a dot every 2 s, 2 to 14";
+  EXPECT_EQ(block("labels"),
+            "0.400000 0.300000 \"2\"\n0.800000 0.300000 \"4\u201312\"\n1.200000 0.300000 \"14\"\n");
+  EXPECT_NE(gp.find("$p0_labels using 1:2:3 with labels boxed"), std::string::npos);
+
+  // Directly: at 1 inch per metre, 6-pt labels 1 cm apart join; 0.5 m apart do not; a mark back
+  // where an earlier label is keeps its dot only.
+  const std::vector<TimeLabel> l =
+      thin_time_labels({2, 4, 6, 8}, {0.0, 0.01, 0.5, 0.0}, {0, 0, 0, 0.01}, 1.0, 6.0);
+  ASSERT_EQ(l.size(), 2u);
+  EXPECT_EQ(l[0].text, "2\u20134");
+  EXPECT_EQ(l[1].text, "6");
+  EXPECT_EQ(l[1].x, 0.5);
+}
+
+// A bot that leaves the corridor (an open exit) is cut at the picture's edge, which stays the
+// corridor's for every panel: a triangle where it leaves, the title says when and where it
+// ended, no end square and no time mark outside.
+TEST_F(Figure6Test, AWanderingBotIsCutAtTheCorridorAndSaysSo) {
+  TrajectoryPanel wanders = panel("fig6_b", 3.5, false);
+  for (TrajectorySample& s : wanders.trajectory)
+    if (s.time_s > 10) {
+      s.com_x = s.central_x = 2.0 + 2.0 * (s.time_s - 10);
+      s.com_y = s.central_y = 0.3 - 0.4 * (s.time_s - 10);
+    }
+  const std::vector<TrajectoryPanel> panels = {panel("fig6_a", 3.5, false), wanders};
+  write_trajectory_figures(dir_, panels, Rendering::ScriptsOnly);
+  write_stacked_trajectory_figure(dir_, "fig6", panels, Rendering::ScriptsOnly);
+  const std::string gp = slurp(dir_ / "fig6.gp");
+  EXPECT_NE(gp.find("set xrange [-0.200000:3.500000]"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("set title '(b) fig6_b run-00: fitness 99.0; leaves the picture at 10.8 s, "
+                    "ends at (14.0, -2.1) m'"),
+            std::string::npos)
+      << gp;
+  EXPECT_NE(gp.find("set title '(a) fig6_a run-00: fitness 99.0' "), std::string::npos);
+  EXPECT_NE(gp.find("$p1_leaves << EOD\n"), std::string::npos);
+  EXPECT_EQ(gp.find("$p0_leaves"), std::string::npos);
+  const std::size_t ends = gp.find("$p1_ends << EOD\n");
+  EXPECT_EQ(gp.substr(ends, gp.find("EOD\n", ends + 16) - ends),
+            "$p1_ends << EOD\n0.000000 0.300000\n")
+      << "the start only";
+  const std::size_t marks = gp.find("$p1_marks << EOD\n");
+  const std::string p1_marks = gp.substr(marks, gp.find("EOD\n", marks + 17) - marks);
+  EXPECT_EQ(p1_marks.find("\n12 "), std::string::npos) << p1_marks;
+  EXPECT_NE(p1_marks.find("\n10 "), std::string::npos) << p1_marks;
+  for (const char* entry : {"'leaves the picture'", "'end'"})
+    EXPECT_NE(gp.find(entry), std::string::npos) << entry;
+  // Its own figure says so too, on the same range.
+  const std::string own = slurp(dir_ / "fig6_b.gp");
+  EXPECT_NE(own.find("set xrange [-0.200000:3.500000]"), std::string::npos);
+  EXPECT_EQ(own.find("'end'"), std::string::npos) << "no end in the picture";
 }
 
 TEST_F(Figure6Test, RendersPngAndVectorFiles) {
