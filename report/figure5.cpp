@@ -147,10 +147,11 @@ class Palette {
     return kMore[static_cast<std::size_t>(at - others_.begin()) % std::size(kMore)];
   }
   // The same, mostly transparent (gnuplot's #AARRGGBB, AA = 0 opaque): a single run's line, faint
-  // alone and darker where many runs pass, so that a panel of 40 or 80 runs still reads.
-  std::string faint(const std::string& arm) const {
+  // alone and darker where many runs pass; more transparent in a panel of more than 25 runs, so
+  // that one of 40 or 80 runs still reads.
+  std::string faint(const std::string& arm, std::size_t runs_in_panel) const {
     std::string c = of(arm);
-    c.insert(1, "b0");
+    c.insert(1, runs_in_panel > 25 ? "d0" : "b0");
     return c;
   }
 
@@ -495,6 +496,9 @@ FigureResult write_figure5(const ExperimentFolder& ex, const fs::path& out_dir, 
                             fmt("%g", top)) +
               " at graph 0.98, graph 0.05 right front font ',6' tc rgb '#404040'\n";
     Clauses plot;
+    std::size_t runs_in_panel = 0;
+    for (const Series& s : p.series)
+      runs_in_panel += s.finished.size() + s.unfinished.size();
     // Every series' single runs first, under every band and median.
     std::vector<std::string> bands, medians;
     for (std::size_t k = 0; k < p.series.size(); ++k) {
@@ -504,7 +508,7 @@ FigureResult write_figure5(const ExperimentFolder& ex, const fs::path& out_dir, 
           "fig5_stage" + std::to_string(stage_number(s.stage)) + "_" + s.approach;
       const std::string file = "'" + stem + ".dat'";
       const bool has_rough = write_series_data(out_dir, stem, s, sum, axis);
-      const std::string light = palette.faint(s.approach);
+      const std::string light = palette.faint(s.approach, runs_in_panel);
       const std::string thick = palette.of(s.approach);
       int column = kFirstRunColumn;
       for (const auto* set : {&s.finished, &s.unfinished})

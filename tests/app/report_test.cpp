@@ -296,6 +296,49 @@ TEST(Report, CountsThePartialExperimentAgainstItsDesign) {
   EXPECT_EQ(slurp(out + "/report/report.md"), md);
 }
 
+// --figure5-x evaluations draws Figure 5 against stats.csv's cumulative evaluations (the data's
+// first column and the x label), generations by default; another value is refused by name, and
+// it applies to an experiment's report only.
+TEST(Report, Figure5AgainstEvaluationsOrGenerations) {
+  const std::string base = scratch_dir("report_fig5_x");
+  const std::string out = base + "/exp";
+  run_smoke_experiment(out);
+  const std::string args = " --robustness 0 --no-figure6 --no-replay --no-render --out ";
+  const CommandResult e =
+      run_command(snakebot_command("report " + out + args + base + "/e --figure5-x evaluations"));
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  // The first row of canonical run-00: its cumulative evaluations, the third column of stats.csv.
+  std::istringstream stats(slurp(out + "/canonical/run-00/stats.csv"));
+  std::string row;
+  std::getline(stats, row);
+  std::getline(stats, row);
+  const std::string evaluations = between(row.substr(row.find(',') + 1), ",", ",");
+  std::istringstream data(slurp(base + "/e/fig5_stage2_canonical.dat"));
+  std::string header, first;
+  std::getline(data, header);
+  std::getline(data, first);
+  EXPECT_EQ(header.rfind("# evaluations best_so_far_q1 ", 0), 0u) << header;
+  EXPECT_EQ(first.substr(0, first.find(' ')), evaluations) << row;
+  EXPECT_THAT(slurp(base + "/e/fig5.gp"), HasSubstr("set xlabel 'evaluations"));
+  EXPECT_THAT(slurp(base + "/e/report.md"), HasSubstr("Against the cumulative evaluations"));
+
+  const CommandResult g = run_command(snakebot_command("report " + out + args + base + "/g"));
+  ASSERT_EQ(g.exit_code, 0) << g.output;
+  EXPECT_EQ(slurp(base + "/g/fig5_stage2_canonical.dat").rfind("# generation ", 0), 0u);
+  EXPECT_THAT(slurp(base + "/g/fig5.gp"), Not(HasSubstr("set xlabel 'evaluations")));
+
+  const CommandResult bad =
+      run_command(snakebot_command("report " + out + args + base + "/b --figure5-x time"));
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.output, HasSubstr("--figure5-x: time not in {generations,evaluations}"));
+  const CommandResult run =
+      run_command(snakebot_command("report --run " + out + "/gt/run-00 --figure5-x evaluations"));
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_THAT(run.output, HasSubstr("applies to an experiment's report"));
+  const CommandResult help = run_command(snakebot_command("report --help"));
+  EXPECT_THAT(help.output, HasSubstr("--figure5-x TEXT:{generations,evaluations}=generations"));
+}
+
 // The robustness re-runs show a progress line with the time left on a terminal (here `script`'s
 // pseudo-terminal) or with --progress; none through a pipe or with --quiet, which also silences
 // the informational lines. The results are the same either way. --figure6-map reads plainly in

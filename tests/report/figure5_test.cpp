@@ -175,6 +175,22 @@ TEST_F(Figure5Test, MedianAndInterquartileBandOfBestSoFar) {
     EXPECT_EQ(count(gp, entry), 1u) << entry;
 }
 
+// A panel of many runs (stage 1 of three arms of 25 runs is 75) draws them fainter, so that the
+// band and the medians still stand out; stage 1 gathers every two-stage arm's runs.
+TEST_F(Figure5Test, ManyRunsAreDrawnFainter) {
+  fs::remove_all(dir_);
+  for (int i = 0; i < 10; ++i)
+    for (const char* arm : {"seeding", "gt", "gt-literal"})
+      write_run(dir_, arm, i, {30, 40}, 2, -1);
+  write_figure5(read_experiment_folder(dir_), dir_, Rendering::ScriptsOnly, 100.0);
+  const std::string gp = slurp(dir_ / "fig5.gp");
+  // Stage 1: 30 runs, nearly transparent; each corridor panel: 10, less so.
+  EXPECT_EQ(count(gp, "'fig5_stage1_gt.dat' using 1:"), 13u) << "10 runs, the band, 2 medians";
+  EXPECT_EQ(count(gp, "with lines lw 0.5 lc rgb '#d0c02020'"), 10u) << gp;
+  EXPECT_EQ(count(gp, "with lines lw 0.5 lc rgb '#b0c02020'"), 10u) << gp;
+  EXPECT_EQ(count(gp, "lw 0.5 lc rgb '#d0"), 30u);
+}
+
 TEST_F(Figure5Test, GenerationTicksAreIntegers) {
   write_figure5(read_experiment_folder(dir_), dir_, Rendering::ScriptsOnly, 100.0);
   const std::string gp = slurp(dir_ / "fig5.gp");
