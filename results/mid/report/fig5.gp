@@ -2,9 +2,9 @@
 do for [format in 'png pdf'] {
 reset
 if (format eq 'png') {
-  set terminal pngcairo enhanced font 'Sans,8' fontscale 2.083 linewidth 2.083 pointscale 2.083 size 1050,1167
+  set terminal pngcairo enhanced font 'Sans,8' fontscale 2.083 linewidth 2.083 pointscale 2.083 size 1050,1062
 } else {
-  set terminal pdfcairo enhanced font 'Sans,8' fontscale 1 linewidth 2 size 7in,7.78in
+  set terminal pdfcairo enhanced font 'Sans,8' fontscale 1 linewidth 2 size 7in,7.08in
 }
 set output 'fig5.'.format
 set datafile missing 'NaN'
@@ -17,250 +17,279 @@ set ylabel offset 1.5,0
 set ylabel 'best fitness'
 set multiplot
 set lmargin at screen 0.10000
-set rmargin at screen 0.47857
-set tmargin at screen 0.96658
-set bmargin at screen 0.76735
+set rmargin at screen 0.46857
+set tmargin at screen 0.96328
+set bmargin at screen 0.74435
 set title '(a) canonical (corridor)' noenhanced offset 0,-0.6
 set xrange [0:39]
 set xtics 0,5
 set format x '%.0f'
-set yrange [0:300]
-set ytics 0,50
-plot 'fig5_stage2_canonical.dat' using 1:3 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:4 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:5 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:6 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:7 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:8 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:9 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:10 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:11 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:12 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:13 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:14 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:15 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:16 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:17 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:18 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:19 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:20 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:21 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:22 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:23 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:24 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:25 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:26 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:27 with lines lw 0.6 lc rgb '#a8a8a8' notitle, \
-     'fig5_stage2_canonical.dat' using 1:2 with lines lw 2.5 lc rgb '#303030' notitle, \
-     'fig5_stage2_canonical_rough.dat' using 1:2 with points pt 9 ps 0.8 lc rgb '#303030' notitle, \
+set yrange [0:120]
+set ytics 0,20
+atmost(y) = y > 120 ? 120 : y
+unset label
+set label '11 runs above 120 (open exit), drawn at 120' at graph 0.98, graph 0.05 right front font ',6' tc rgb '#404040'
+plot 'fig5_stage2_canonical.dat' using 1:(atmost($7)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($8)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($9)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($10)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($11)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($12)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($13)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($14)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($15)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($16)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($17)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($18)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($19)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($20)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($21)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($22)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($23)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($24)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($25)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($26)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($27)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($28)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($29)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($30)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($31)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($2)):(atmost($4)) with filledcurves fc rgb '#303030' fs transparent solid 0.22 noborder notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($5)) with lines lw 1.2 dt 2 lc rgb '#303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($3)) with lines lw 2.5 lc rgb '#303030' notitle, \
+     'fig5_stage2_canonical_rough.dat' using 1:(atmost($2)) with points pt 9 ps 0.8 lc rgb '#303030' notitle, \
      100 with lines dt 2 lw 1 lc rgb '#404040' notitle
 set lmargin at screen 0.60000
-set rmargin at screen 0.97857
-set tmargin at screen 0.96658
-set bmargin at screen 0.76735
+set rmargin at screen 0.96857
+set tmargin at screen 0.96328
+set bmargin at screen 0.74435
 set title '(b) stage 1 (plain, sensorless)' noenhanced offset 0,-0.6
 set xrange [0:19]
 set xtics 0,5
 set format x '%.0f'
-set yrange [0:250]
-set ytics 0,50
-plot 'fig5_stage1_seeding.dat' using 1:3 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:4 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:5 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:6 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:7 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:8 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:9 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:10 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:11 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:12 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:13 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:14 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:15 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:16 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:17 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:18 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:19 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:20 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:21 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:22 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:23 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:24 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:25 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:26 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:27 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage1_seeding.dat' using 1:2 with lines lw 2.5 lc rgb '#0040c0' notitle, \
-     'fig5_stage1_gt.dat' using 1:3 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:4 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:5 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:6 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:7 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:8 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:9 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:10 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:11 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:12 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:13 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:14 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:15 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:16 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:17 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:18 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:19 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:20 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:21 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:22 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:23 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:24 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:25 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:26 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:27 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage1_gt.dat' using 1:2 with lines lw 2.5 lc rgb '#c02020' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:3 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:4 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:5 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:6 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:7 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:8 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:9 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:10 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:11 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:12 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:13 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:14 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:15 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:16 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:17 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:18 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:19 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:20 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:21 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:22 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:23 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:24 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:25 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:26 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:27 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage1_gt-literal.dat' using 1:2 with lines lw 2.5 lc rgb '#208020' notitle, \
+set yrange [0:120]
+set ytics 0,20
+atmost(y) = y > 120 ? 120 : y
+unset label
+set label '7 runs above 120, drawn at 120' at graph 0.98, graph 0.05 right front font ',6' tc rgb '#404040'
+plot 'fig5_stage1_seeding.dat' using 1:(atmost($7)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($8)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($9)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($10)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($11)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($12)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($13)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($14)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($15)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($16)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($17)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($18)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($19)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($20)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($21)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($22)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($23)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($24)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($25)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($26)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($27)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($28)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($29)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($30)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($31)) with lines lw 0.5 lc rgb '#d00040c0' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($7)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($8)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($9)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($10)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($11)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($12)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($13)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($14)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($15)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($16)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($17)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($18)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($19)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($20)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($21)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($22)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($23)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($24)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($25)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($26)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($27)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($28)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($29)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($30)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($31)) with lines lw 0.5 lc rgb '#d0c02020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($7)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($8)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($9)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($10)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($11)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($12)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($13)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($14)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($15)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($16)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($17)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($18)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($19)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($20)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($21)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($22)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($23)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($24)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($25)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($26)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($27)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($28)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($29)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($30)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($31)) with lines lw 0.5 lc rgb '#d0208020' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($2)):(atmost($4)) with filledcurves fc rgb '#0040c0' fs transparent solid 0.22 noborder notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($2)):(atmost($4)) with filledcurves fc rgb '#c02020' fs transparent solid 0.22 noborder notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($2)):(atmost($4)) with filledcurves fc rgb '#208020' fs transparent solid 0.22 noborder notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($5)) with lines lw 1.2 dt 2 lc rgb '#0040c0' notitle, \
+     'fig5_stage1_seeding.dat' using 1:(atmost($3)) with lines lw 2.5 lc rgb '#0040c0' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($5)) with lines lw 1.2 dt 2 lc rgb '#c02020' notitle, \
+     'fig5_stage1_gt.dat' using 1:(atmost($3)) with lines lw 2.5 lc rgb '#c02020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($5)) with lines lw 1.2 dt 2 lc rgb '#208020' notitle, \
+     'fig5_stage1_gt-literal.dat' using 1:(atmost($3)) with lines lw 2.5 lc rgb '#208020' notitle, \
      100 with lines dt 2 lw 1 lc rgb '#404040' notitle
 set lmargin at screen 0.10000
-set rmargin at screen 0.47857
-set tmargin at screen 0.66324
-set bmargin at screen 0.46401
+set rmargin at screen 0.46857
+set tmargin at screen 0.62994
+set bmargin at screen 0.41102
 set title '(c) seeding: stage 2 (corridor)' noenhanced offset 0,-0.6
 set xrange [0:19]
 set xtics 0,5
 set format x '%.0f'
-set yrange [0:300]
-set ytics 0,50
-plot 'fig5_stage2_seeding.dat' using 1:3 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:4 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:5 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:6 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:7 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:8 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:9 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:10 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:11 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:12 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:13 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:14 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:15 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:16 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:17 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:18 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:19 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:20 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:21 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:22 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:23 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:24 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:25 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:26 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:27 with lines lw 0.6 lc rgb '#98b0e0' notitle, \
-     'fig5_stage2_seeding.dat' using 1:2 with lines lw 2.5 lc rgb '#0040c0' notitle, \
-     'fig5_stage2_seeding_rough.dat' using 1:2 with points pt 9 ps 0.8 lc rgb '#0040c0' notitle, \
+set yrange [0:120]
+set ytics 0,20
+atmost(y) = y > 120 ? 120 : y
+unset label
+set label '8 runs above 120 (open exit), drawn at 120' at graph 0.98, graph 0.05 right front font ',6' tc rgb '#404040'
+plot 'fig5_stage2_seeding.dat' using 1:(atmost($7)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($8)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($9)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($10)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($11)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($12)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($13)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($14)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($15)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($16)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($17)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($18)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($19)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($20)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($21)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($22)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($23)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($24)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($25)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($26)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($27)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($28)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($29)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($30)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($31)) with lines lw 0.5 lc rgb '#b00040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($2)):(atmost($4)) with filledcurves fc rgb '#0040c0' fs transparent solid 0.22 noborder notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($5)) with lines lw 1.2 dt 2 lc rgb '#0040c0' notitle, \
+     'fig5_stage2_seeding.dat' using 1:(atmost($3)) with lines lw 2.5 lc rgb '#0040c0' notitle, \
+     'fig5_stage2_seeding_rough.dat' using 1:(atmost($2)) with points pt 9 ps 0.8 lc rgb '#0040c0' notitle, \
      100 with lines dt 2 lw 1 lc rgb '#404040' notitle
 set lmargin at screen 0.60000
-set rmargin at screen 0.97857
-set tmargin at screen 0.66324
-set bmargin at screen 0.46401
+set rmargin at screen 0.96857
+set tmargin at screen 0.62994
+set bmargin at screen 0.41102
 set title '(d) gt: stage 2 (corridor)' noenhanced offset 0,-0.6
 set xrange [0:19]
 set xtics 0,5
 set format x '%.0f'
-set yrange [0:300]
-set ytics 0,50
-plot 'fig5_stage2_gt.dat' using 1:3 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:4 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:5 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:6 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:7 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:8 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:9 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:10 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:11 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:12 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:13 with points pt 7 ps 0.4 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:14 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:15 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:16 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:17 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:18 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:19 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:20 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:21 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:22 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:23 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:24 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:25 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:26 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:27 with lines lw 0.6 lc rgb '#e8a8a8' notitle, \
-     'fig5_stage2_gt.dat' using 1:2 with lines lw 2.5 lc rgb '#c02020' notitle, \
-     'fig5_stage2_gt_rough.dat' using 1:2 with points pt 9 ps 0.8 lc rgb '#c02020' notitle, \
+set yrange [0:120]
+set ytics 0,20
+atmost(y) = y > 120 ? 120 : y
+unset label
+set label '3 runs above 120 (open exit), drawn at 120' at graph 0.98, graph 0.05 right front font ',6' tc rgb '#404040'
+plot 'fig5_stage2_gt.dat' using 1:(atmost($7)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($8)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($9)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($10)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($11)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($12)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($13)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($14)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($15)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($16)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($17)) with points pt 7 ps 0.4 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($18)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($19)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($20)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($21)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($22)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($23)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($24)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($25)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($26)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($27)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($28)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($29)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($30)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($31)) with lines lw 0.5 lc rgb '#b0c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($2)):(atmost($4)) with filledcurves fc rgb '#c02020' fs transparent solid 0.22 noborder notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($5)) with lines lw 1.2 dt 2 lc rgb '#c02020' notitle, \
+     'fig5_stage2_gt.dat' using 1:(atmost($3)) with lines lw 2.5 lc rgb '#c02020' notitle, \
+     'fig5_stage2_gt_rough.dat' using 1:(atmost($2)) with points pt 9 ps 0.8 lc rgb '#c02020' notitle, \
      100 with lines dt 2 lw 1 lc rgb '#404040' notitle
 set lmargin at screen 0.10000
-set rmargin at screen 0.47857
-set tmargin at screen 0.35990
-set bmargin at screen 0.16067
+set rmargin at screen 0.46857
+set tmargin at screen 0.29661
+set bmargin at screen 0.07768
 set title '(e) gt-literal: stage 2 (corridor)' noenhanced offset 0,-0.6
 set xrange [0:19]
 set xtics 0,5
 set format x '%.0f'
-set yrange [0:300]
-set ytics 0,50
-plot 'fig5_stage2_gt-literal.dat' using 1:3 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:4 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:5 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:6 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:7 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:8 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:9 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:10 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:11 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:12 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:13 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:14 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:15 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:16 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:17 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:18 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:19 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:20 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:21 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:22 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:23 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:24 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:25 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:26 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:27 with lines lw 0.6 lc rgb '#a8d8a8' notitle, \
-     'fig5_stage2_gt-literal.dat' using 1:2 with lines lw 2.5 lc rgb '#208020' notitle, \
-     'fig5_stage2_gt-literal_rough.dat' using 1:2 with points pt 9 ps 0.8 lc rgb '#208020' notitle, \
+set yrange [0:120]
+set ytics 0,20
+atmost(y) = y > 120 ? 120 : y
+unset label
+plot 'fig5_stage2_gt-literal.dat' using 1:(atmost($7)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($8)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($9)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($10)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($11)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($12)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($13)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($14)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($15)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($16)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($17)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($18)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($19)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($20)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($21)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($22)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($23)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($24)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($25)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($26)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($27)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($28)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($29)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($30)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($31)) with lines lw 0.5 lc rgb '#b0208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($2)):(atmost($4)) with filledcurves fc rgb '#208020' fs transparent solid 0.22 noborder notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($5)) with lines lw 1.2 dt 2 lc rgb '#208020' notitle, \
+     'fig5_stage2_gt-literal.dat' using 1:(atmost($3)) with lines lw 2.5 lc rgb '#208020' notitle, \
+     'fig5_stage2_gt-literal_rough.dat' using 1:(atmost($2)) with points pt 9 ps 0.8 lc rgb '#208020' notitle, \
      100 with lines dt 2 lw 1 lc rgb '#404040' notitle
-set lmargin at screen 0.05000
-set rmargin at screen 0.97857
-set tmargin at screen 0.08355
-set bmargin at screen 0.00000
+unset label
+set lmargin at screen 0.53571
+set rmargin at screen 0.96857
+set tmargin at screen 0.31073
+set bmargin at screen 0.04944
 unset border
 unset tics
 unset xlabel
@@ -272,20 +301,26 @@ unset arrow
 unset object
 set xrange [0:1]
 set yrange [0:1]
-set arrow from 0.02,0.8333 to 0.06,0.8333 nohead lw 2.5 lc rgb '#303030'
-set label 'canonical: mean of 25 runs' at 0.07,0.8333 left noenhanced font ',7'
-set arrow from 0.3467,0.8333 to 0.3867,0.8333 nohead lw 2.5 lc rgb '#0040c0'
-set label 'seeding: mean of 25 runs' at 0.3967,0.8333 left noenhanced font ',7'
-set arrow from 0.6733,0.8333 to 0.7133,0.8333 nohead lw 2.5 lc rgb '#c02020'
-set label 'gt: mean of 25 runs' at 0.7233,0.8333 left noenhanced font ',7'
-set arrow from 0.02,0.5 to 0.06,0.5 nohead lw 2.5 lc rgb '#208020'
-set label 'gt-literal: mean of 25 runs' at 0.07,0.5 left noenhanced font ',7'
-set arrow from 0.3467,0.5 to 0.3867,0.5 nohead lw 0.6 lc rgb '#909090'
-set label 'single runs' at 0.3967,0.5 left noenhanced font ',7'
-set label '' at 0.6933,0.5 point pt 9 ps 0.8 lc rgb '#404040'
-set label 'rough terrain switched on' at 0.7233,0.5 left noenhanced font ',7'
-set arrow from 0.02,0.1667 to 0.06,0.1667 nohead lw 1 dt 2 lc rgb '#404040'
-set label 'fitness 100' at 0.07,0.1667 left noenhanced font ',7'
+set arrow from 0.02,0.95 to 0.11,0.95 nohead lw 2.5 lc rgb '#303030'
+set label 'canonical: 25 finished runs' at 0.12,0.95 left noenhanced font ',7'
+set arrow from 0.02,0.85 to 0.11,0.85 nohead lw 2.5 lc rgb '#0040c0'
+set label 'seeding: 25 finished runs' at 0.12,0.85 left noenhanced font ',7'
+set arrow from 0.02,0.75 to 0.11,0.75 nohead lw 2.5 lc rgb '#c02020'
+set label 'gt: 25 finished runs' at 0.12,0.75 left noenhanced font ',7'
+set arrow from 0.02,0.65 to 0.11,0.65 nohead lw 2.5 lc rgb '#208020'
+set label 'gt-literal: 25 finished runs' at 0.12,0.65 left noenhanced font ',7'
+set arrow from 0.02,0.55 to 0.11,0.55 nohead lw 2.5 lc rgb '#606060'
+set label 'median of best so far' at 0.12,0.55 left noenhanced font ',7'
+set object rect from 0.02,0.43 to 0.11,0.47 fc rgb '#cfcfcf' fs solid noborder
+set label 'interquartile range of best so far' at 0.12,0.45 left noenhanced font ',7'
+set arrow from 0.02,0.35 to 0.11,0.35 nohead lw 1.2 dt 2 lc rgb '#606060'
+set label 'median best of generation' at 0.12,0.35 left noenhanced font ',7'
+set arrow from 0.02,0.25 to 0.11,0.25 nohead lw 0.5 lc rgb '#a0a0a0'
+set label 'single runs: best so far' at 0.12,0.25 left noenhanced font ',7'
+set label '' at 0.065,0.15 point pt 9 ps 0.8 lc rgb '#404040'
+set label 'rough terrain switched on' at 0.12,0.15 left noenhanced font ',7'
+set arrow from 0.02,0.05 to 0.11,0.05 nohead lw 1 dt 2 lc rgb '#404040'
+set label 'fitness 100' at 0.12,0.05 left noenhanced font ',7'
 plot NaN notitle
 unset multiplot
 unset output

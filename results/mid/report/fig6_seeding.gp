@@ -1,7 +1,6 @@
 # Renders fig6_seeding.png and fig6_seeding.pdf: gnuplot fig6_seeding.gp (in this folder).
 $p0_ends << EOD
 0.035000 0.000000
-10.698194 -1.378407
 EOD
 $p0_marks << EOD
 2 1.525643 -0.287037
@@ -10,17 +9,27 @@ $p0_marks << EOD
 8 5.588119 0.190127
 10 4.759449 0.365944
 12 5.883534 0.184108
-14 8.270498 -0.663992
+EOD
+$p0_labels << EOD
+1.525643 -0.287037 "2"
+3.701114 -0.149050 "4"
+4.948833 0.239968 "6"
+5.588119 0.190127 "8"
+4.759449 0.365944 "10"
+5.883534 0.184108 "12"
+EOD
+$p0_leaves << EOD
+7.535555 -0.040856
 EOD
 do for [format in 'png pdf'] {
 reset
 if (format eq 'png') {
-  set terminal pngcairo enhanced font 'Sans,8' fontscale 2.083 linewidth 2.083 pointscale 2.083 size 1050,306
+  set terminal pngcairo enhanced font 'Sans,8' fontscale 2.083 linewidth 2.083 pointscale 2.083 size 1050,350
 } else {
-  set terminal pdfcairo enhanced font 'Sans,8' fontscale 1 linewidth 2 size 7in,2.038in
+  set terminal pdfcairo enhanced font 'Sans,8' fontscale 1 linewidth 2 size 7in,2.333in
 }
 set output 'fig6_seeding.'.format
-set xrange [-0.100000:14.760702]
+set xrange [-0.100000:7.580000]
 set xtics 1 out nomirror
 set mxtics 2
 set ytics 0.5 out nomirror
@@ -28,24 +37,29 @@ set mytics 5
 set ylabel 'y (m)' offset 1.5,0
 set tics front
 unset key
+set style textbox opaque margins 0.5,0.2 noborder
 set lmargin at screen 0.100000
 set rmargin at screen 0.982857
 set multiplot
-set yrange [-1.539470:0.620000]
-set tmargin at screen 0.862613
-set bmargin at screen 0.421974
-set title 'seeding run-07: fitness 176.6' noenhanced offset 0,-0.6
+set yrange [-0.620000:0.620000]
+set tmargin at screen 0.871429
+set bmargin at screen 0.443795
+set title 'seeding run-07: fitness 176.6; leaves the picture at 13.3 s, ends at (10.7, -1.4) m' noenhanced offset 0,-0.6
+set format x '%g'
 set xlabel 'x along the corridor (m)' offset 0,0.5
-plot 'fig6_seeding_map.dat' index 2 with filledcurves closed fc rgb '#b89858' fs solid noborder notitle, \
-     'fig6_seeding_map.dat' index 1 with filledcurves closed fc rgb '#b05050' fs solid noborder notitle, \
-     'fig6_seeding_map.dat' index 0 with filledcurves closed fc rgb '#505050' fs solid noborder notitle, \
-     'fig6_seeding.dat' using 4:5 with lines lw 0.6 lc rgb '#00a050' notitle, \
-     'fig6_seeding.dat' using 2:3 with lines lw 1.6 lc rgb '#0050c0' notitle, \
-     $p0_marks using 2:3 with points pt 7 ps 0.45 lc rgb '#0050c0' notitle, \
-     $p0_marks using 2:3:(sprintf('%g', $1)) with labels offset 0,0.7 font ',6' tc rgb '#0050c0' notitle, \
-     $p0_ends every ::0::0 using 1:2 with points pt 6 ps 1.2 lw 1.5 lc rgb '#000000' notitle, \
-     $p0_ends every ::1::1 using 1:2 with points pt 5 ps 1.0 lc rgb '#000000' notitle
-set tmargin at screen 0.196267
+unset arrow
+set arrow from first 6.072500, graph 0 to first 6.072500, graph 1 nohead front lw 1.2 dt 2 lc rgb '#3cc060'
+set arrow from first 7.280000, graph 0 to first 7.280000, graph 1 nohead front lw 1.5 lc rgb '#d04040'
+plot 'fig6_seeding_map.dat' index 2 with filledcurves closed fc rgb '#8a6a45' fs solid noborder notitle, \
+     'fig6_seeding_map.dat' index 1 with filledcurves closed fc rgb '#4a78c8' fs solid noborder notitle, \
+     'fig6_seeding_map.dat' index 0 with filledcurves closed fc rgb '#9aa0a8' fs solid noborder notitle, \
+     'fig6_seeding.dat' using 4:5 with lines lw 0.6 lc rgb '#2ab0a0' notitle, \
+     'fig6_seeding.dat' using 2:3 with lines lw 1.6 lc rgb '#000000' notitle, \
+     $p0_marks using 2:3 with points pt 7 ps 0.45 lc rgb '#000000' notitle, \
+     $p0_labels using 1:2:3 with labels boxed offset 0,0.7 font ',6' tc rgb '#303030' notitle, \
+     $p0_ends every ::0::0 using 1:2 with points pt 6 ps 1.2 lw 1.5 lc rgb '#e07010' notitle, \
+     $p0_leaves using 1:2 with points pt 8 ps 1.2 lw 1.5 lc rgb '#e07010' notitle
+set tmargin at screen 0.244286
 set bmargin at screen 0.000000
 unset border
 unset tics
@@ -58,22 +72,26 @@ unset arrow
 unset object
 set xrange [0:1]
 set yrange [0:1]
-set object rect from 0.02,0.65 to 0.06,0.85 fc rgb '#505050' fs solid noborder
-set label 'walls' at 0.07,0.75 left noenhanced font ',7'
-set object rect from 0.265,0.65 to 0.305,0.85 fc rgb '#b05050' fs solid noborder
-set label 'tall boxes' at 0.315,0.75 left noenhanced font ',7'
-set object rect from 0.51,0.65 to 0.55,0.85 fc rgb '#b89858' fs solid noborder
-set label 'small boxes' at 0.56,0.75 left noenhanced font ',7'
-set arrow from 0.755,0.75 to 0.795,0.75 nohead lw 1.6 lc rgb '#0050c0'
-set label 'centre of mass' at 0.805,0.75 left noenhanced font ',7'
-set arrow from 0.02,0.25 to 0.06,0.25 nohead lw 0.6 lc rgb '#00a050'
-set label 'central segment' at 0.07,0.25 left noenhanced font ',7'
-set label '' at 0.285,0.25 point pt 6 ps 1.2 lw 1.5 lc rgb '#000000'
-set label 'start' at 0.315,0.25 left noenhanced font ',7'
-set label '' at 0.53,0.25 point pt 5 ps 1.0 lc rgb '#000000'
-set label 'end' at 0.56,0.25 left noenhanced font ',7'
-set label '' at 0.775,0.25 point pt 7 ps 0.45 lc rgb '#0050c0'
-set label 'every 2 s (time, s)' at 0.805,0.25 left noenhanced font ',7'
+set object rect from 0.02,0.7667 to 0.06,0.9 fc rgb '#9aa0a8' fs solid noborder
+set label 'walls' at 0.07,0.8333 left noenhanced font ',7'
+set object rect from 0.265,0.7667 to 0.305,0.9 fc rgb '#4a78c8' fs solid noborder
+set label 'tall boxes' at 0.315,0.8333 left noenhanced font ',7'
+set object rect from 0.51,0.7667 to 0.55,0.9 fc rgb '#8a6a45' fs solid noborder
+set label 'small boxes' at 0.56,0.8333 left noenhanced font ',7'
+set arrow from 0.755,0.8333 to 0.795,0.8333 nohead lw 1.2 dt 2 lc rgb '#3cc060'
+set label 'fitness 100' at 0.805,0.8333 left noenhanced font ',7'
+set arrow from 0.02,0.5 to 0.06,0.5 nohead lw 1.5 lc rgb '#d04040'
+set label 'exit (fitness 120)' at 0.07,0.5 left noenhanced font ',7'
+set arrow from 0.265,0.5 to 0.305,0.5 nohead lw 1.6 lc rgb '#000000'
+set label 'centre of mass' at 0.315,0.5 left noenhanced font ',7'
+set arrow from 0.51,0.5 to 0.55,0.5 nohead lw 0.6 lc rgb '#2ab0a0'
+set label 'central segment' at 0.56,0.5 left noenhanced font ',7'
+set label '' at 0.775,0.5 point pt 6 ps 1.2 lw 1.5 lc rgb '#e07010'
+set label 'start' at 0.805,0.5 left noenhanced font ',7'
+set label '' at 0.04,0.1667 point pt 8 ps 1.2 lw 1.5 lc rgb '#e07010'
+set label 'leaves the picture' at 0.07,0.1667 left noenhanced font ',7'
+set label '' at 0.285,0.1667 point pt 7 ps 0.45 lc rgb '#000000'
+set label 'every 2 s (time, s)' at 0.315,0.1667 left noenhanced font ',7'
 plot NaN notitle
 unset multiplot
 unset output
