@@ -427,6 +427,71 @@
     }
     window.addEventListener('resize', resize);
 
+    // ---- Sheets: many moments in one image -----------------------------------------------
+    // #sheet=6x11&times=0,0.0667,...&size=640x360&label=corner draws the moments `times` (s), in
+    // rows of 6 tiles of 640 x 360 pixels, into one canvas that replaces the view: one browser
+    // run and one screenshot make many video frames (report/video.cpp cuts the tiles apart) or a
+    // filmstrip (label=below: the time under each tile). Each tile is the page opened paused at
+    // that time (#t=...&hud=0), so a frame never depends on the ones drawn before it.
+    let sheet = null;
+    const LABEL_BELOW_PX = 24;
+    function parseSheet(params) {
+      const grid = /^(\d+)x(\d+)$/.exec(params.sheet || '');
+      if (!grid) return null;
+      check(fixedSize !== null, '#sheet needs #size=WxH (the size of one tile)');
+      const times = (params.times || '').split(',').filter(function (v) { return v !== ''; })
+        .map(Number);
+      const cols = Number(grid[1]);
+      const rows = Number(grid[2]);
+      check(times.length >= 1 && times.length <= cols * rows && times.every(Number.isFinite),
+        '#sheet=' + params.sheet + ' needs 1 to ' + cols * rows + ' numbers in #times');
+      const label = params.label || 'none';
+      check(['none', 'corner', 'below'].indexOf(label) >= 0, '#label=' + label +
+        ' is not none, corner or below');
+      return { cols: cols, rows: rows, times: times, label: label };
+    }
+    function drawSheet() {
+      const began = performance.now();
+      const w = fixedSize[0];
+      const h = fixedSize[1];
+      const band = sheet.label === 'below' ? LABEL_BELOW_PX : 0;
+      const canvas = document.getElementById('sheet');
+      canvas.width = sheet.cols * w;
+      canvas.height = sheet.rows * (h + band);
+      const ctx = canvas.getContext('2d');
+      ctx.fillStyle = '#20242a';
+      ctx.fillRect(0, 0, canvas.width, canvas.height);
+      ctx.textBaseline = 'middle';
+      for (let i = 0; i < sheet.times.length; ++i) {
+        seek(sheet.times[i]);
+        if (follow) placeFollowCamera();
+        update();
+        renderer.render(scene, camera);
+        const x = (i % sheet.cols) * w;
+        const y = Math.floor(i / sheet.cols) * (h + band);
+        ctx.drawImage(renderer.domElement, x, y, w, h);
+        const k = stepAt(t);
+        if (sheet.label === 'below') {
+          ctx.font = '15px sans-serif';
+          ctx.fillStyle = '#e8e8e8';
+          ctx.textAlign = 'center';
+          ctx.fillText(t.toFixed(2) + ' s', x + w / 2, y + h + band / 2);
+        } else if (sheet.label === 'corner') {
+          const text = t.toFixed(2) + ' s   fitness ' + F.fitness[k].toFixed(1);
+          const px = Math.max(10, Math.round(h / 24));
+          ctx.font = px + 'px sans-serif';
+          ctx.textAlign = 'left';
+          ctx.fillStyle = 'rgba(20, 22, 26, 0.7)';
+          ctx.fillRect(x + px / 2, y + px / 2, ctx.measureText(text).width + px, 1.6 * px);
+          ctx.fillStyle = '#e8e8e8';
+          ctx.fillText(text, x + px, y + 1.3 * px);
+        }
+      }
+      body.dataset.sheet = String(sheet.times.length);
+      body.dataset.sheetMs = String(Math.round(performance.now() - began));
+      dirty = false;  // seek() above marked it: the sheet is drawn once, not at every frame
+    }
+
     // #t=12&follow=0&speed=2&hud=0: open paused at 12 s, camera fixed, 2x, no panels.
     function applyHash() {
       const params = {};
@@ -446,6 +511,9 @@
         setPlaying(false);
         seek(Number(params.t));
       }
+      sheet = parseSheet(params);
+      body.classList.toggle('sheet', sheet !== null);
+      if (sheet !== null) setPlaying(false);
       dirty = true;
     }
     window.addEventListener('hashchange', applyHash);
@@ -500,8 +568,12 @@
       }
       if (!dirty) return;
       dirty = false;
-      update();
-      renderer.render(scene, camera);
+      if (sheet !== null) {
+        drawSheet();
+      } else {
+        update();
+        renderer.render(scene, camera);
+      }
       if (first) {
         first = false;
         // The frame is drawn, not only queued (software WebGL draws when the queue is flushed).
