@@ -1,10 +1,14 @@
 // `snakebot replay`: simulates one trial of a genome (or a run's best genome in the trial that
 // scored it) with worker's TrialRunner, as evolution does, and writes a self-contained HTML page
 // that shows it in 3D (report/replay_page; docs/manual.md, "`snakebot replay`").
+#include <unistd.h>
+
+#include <cctype>
 #include <cinttypes>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,8 +21,10 @@
 #include "common/genome_xml.hpp"
 #include "common/sim_def.hpp"
 #include "common/trial_types.hpp"
+#include "report/progress.hpp"
 #include "report/replay_page.hpp"
 #include "report/simulation.hpp"
+#include "report/video.hpp"
 
 namespace snakebot::app {
 
@@ -37,6 +43,25 @@ struct ReplayOptions {
   std::size_t trial = 0;  // --run or a hall's genome: which recorded trial (0-based) the page shows
   CLI::Option* trial_option = nullptr;
   std::string out_path;  // the page; with --run, DIR/replay.html when not given
+  // --video FILE.gif|FILE.mp4 and --filmstrip FILE.png, and how they are drawn.
+  std::string video_path;
+  std::string filmstrip_path;
+  std::string video_size = "640x360";
+  double fps = 15.0;
+  double speed = 1.0;
+  int frames = 6;
+  CLI::Option* size_option = nullptr;
+  CLI::Option* fps_option = nullptr;
+  CLI::Option* speed_option = nullptr;
+  CLI::Option* frames_option = nullptr;
+};
+
+// What the command writes besides (or instead of) the page, checked before the trial runs.
+struct Outputs {
+  std::string page;  // "" when no page is asked for
+  std::optional<report::VideoRequest> video;
+  std::optional<report::FilmstripRequest> filmstrip;
+  report::VideoTools tools;
 };
 
 std::string trial_text(const TrialResult& r, std::uint64_t seed) {
@@ -50,18 +75,56 @@ std::string trial_text(const TrialResult& r, std::uint64_t seed) {
   return buf + (r.message.empty() ? "" : ": " + r.message);
 }
 
-// The page goes to a file in an existing folder, and never onto a folder; checked before the
+// Each output goes to a file in an existing folder, and never onto a folder; checked before the
 // trial runs, so that bad input costs nothing.
-fs::path checked_out_path(const std::string& out) {
+fs::path checked_out_path(const std::string& out, const std::string& option = "--out",
+                          const std::string& example = "replay.html") {
   const fs::path path(out);
   if (fs::is_directory(path))
-    throw InputError("--out " + out + " is a folder; give the page's file name, e.g. " +
-                     (path / "replay.html").string());
+    throw InputError(option + " " + out + " is a folder; give the file's name, e.g. " +
+                     (path / example).string());
   const fs::path parent = path.has_parent_path() ? path.parent_path() : fs::path(".");
   if (!fs::is_directory(parent))
-    throw InputError("--out " + out + ": the folder " + parent.string() +
+    throw InputError(option + " " + out + ": the folder " + parent.string() +
                      " does not exist; create it first");
   return path;
+}
+
+// Every output checked, and the programs a video or filmstrip needs found, before the trial.
+// `default_page` is the page written when no output is asked for ("" = none).
+Outputs checked_outputs(const ReplayOptions& o, const std::string& default_page) {
+  Outputs out;
+  const bool media = !o.video_path.empty() || !o.filmstrip_path.empty();
+  if (!o.out_path.empty())
+    out.page = checked_out_path(o.out_path).string();
+  else if (!media)
+    out.page = checked_out_path(default_page).string();
+  if (!media) return out;
+  const report::FrameSize size = report::parse_frame_size(o.video_size, "--video-size");
+  if (!o.video_path.empty()) {
+    report::VideoRequest v;
+    v.out = checked_out_path(o.video_path, "--video", "gait.gif");
+    v.format = report::video_format(v.out, "--video");
+    report::check_frame_size(size, v.format, "--video-size");
+    v.size = size;
+    v.fps = o.fps;
+    v.speed = o.speed;
+    out.video = v;
+  }
+  if (!o.filmstrip_path.empty()) {
+    report::FilmstripRequest f;
+    f.out = checked_out_path(o.filmstrip_path, "--filmstrip", "filmstrip.png");
+    std::string ext = f.out.extension().string();
+    for (char& c : ext)
+      c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext != ".png")
+      throw InputError("--filmstrip " + o.filmstrip_path + ": a filmstrip is a PNG (FILE.png)");
+    f.size = size;
+    f.frames = o.frames;
+    out.filmstrip = f;
+  }
+  out.tools = report::find_video_tools();
+  return out;
 }
 
 // A trial that could not run at all (status error) draws nothing worth a page.
@@ -70,12 +133,41 @@ void require_runnable(const report::ReplayTrial& t) {
     throw RuntimeFailure("the trial could not run (" + t.result.message + "); no page written");
 }
 
-void write_page(const report::ReplayTrial& t, const fs::path& out) {
+double file_mb(const fs::path& path) {
+  std::error_code ec;
+  const auto bytes = fs::file_size(path, ec);
+  return ec ? 0.0 : static_cast<double>(bytes) / 1e6;
+}
+
+// The page, the video and the filmstrip that were asked for, in that order.
+void write_outputs(const report::ReplayTrial& t, const Outputs& out) {
   const std::string html = report::replay_page_html(t);
-  report::write_replay_page(out, html);
-  std::printf("wrote %s (%.2f MB, %zu control steps of %.0f ms)\n", out.string().c_str(),
-              static_cast<double>(html.size()) / 1e6, t.rows.size() - 1,
-              t.def.physics.control_step_s * 1000.0);
+  const double step_s = t.def.physics.control_step_s;
+  const double duration_s = static_cast<double>(t.rows.size() - 1) * step_s;
+  if (!out.page.empty()) {
+    report::write_replay_page(out.page, html);
+    std::printf("wrote %s (%.2f MB, %zu control steps of %.0f ms)\n", out.page.c_str(),
+                static_cast<double>(html.size()) / 1e6, t.rows.size() - 1, step_s * 1000.0);
+  }
+  const report::ProgressDisplay display = ::isatty(::fileno(stderr)) == 1
+                                              ? report::ProgressDisplay::Shown
+                                              : report::ProgressDisplay::Hidden;
+  std::fflush(stdout);
+  if (out.video) {
+    const report::VideoRequest& v = *out.video;
+    report::render_video(html, duration_s, v, out.tools, display);
+    const std::size_t n = report::video_frame_times(duration_s, v.fps, v.speed).size();
+    std::printf(
+        "wrote %s (%.2f MB, %zu frames of %dx%d at %g fps: %.2f s of the trial in %.2f s)\n",
+        v.out.string().c_str(), file_mb(v.out), n, v.size.width_px, v.size.height_px, v.fps,
+        duration_s, static_cast<double>(n) / v.fps);
+  }
+  if (out.filmstrip) {
+    const report::FilmstripRequest& f = *out.filmstrip;
+    report::render_filmstrip(html, duration_s, f, out.tools);
+    std::printf("wrote %s (%.2f MB, %d frames of %dx%d, 0 to %.2f s)\n", f.out.string().c_str(),
+                file_mb(f.out), f.frames, f.size.width_px, f.size.height_px, duration_s);
+  }
 }
 
 // The one genome of `file` the page shows: --genome K, or the file's only genome.
@@ -92,7 +184,7 @@ std::size_t replayed_genome(const GenomeFile& file, const GenomeChoice& choice) 
 }
 
 int run_replay(const ReplayOptions& o) {
-  const fs::path out = checked_out_path(o.out_path);
+  const Outputs out = checked_outputs(o, "");
   // Any valid genome, sensing or not, as `eval` reads it.
   const GenomeFile file = read_genome_input(o.genome_path, GenomeRules{Sensing::On, TreeLimits{}},
                                             "replays its best genome in the trial that scored it");
@@ -136,15 +228,14 @@ int run_replay(const ReplayOptions& o) {
                                       t.result.fitness, file.hall->aggregate, 1, "replayed",
                                       t.result.fitness == entry->fitness)
                             .c_str());
-  write_page(t, out);
+  write_outputs(t, out);
   return 0;
 }
 
 // --run DIR: `eval --run`'s re-run, then the chosen trial once more, recorded, with the run's
 // SimDef (report::replay_best_genome, which the report's replay pages come from too).
 int run_replay_run(const ReplayOptions& o) {
-  const fs::path out = checked_out_path(
-      o.out_path.empty() ? (fs::path(o.run_dir) / "replay.html").string() : o.out_path);
+  const Outputs out = checked_outputs(o, (fs::path(o.run_dir) / "replay.html").string());
   const report::RunReplay replay = report::replay_best_genome(o.run_dir, o.trial);
   const report::ReplayTrial& t = replay.page;
   require_runnable(t);
@@ -153,7 +244,7 @@ int run_replay_run(const ReplayOptions& o) {
               scene_text(t.spec.scene).c_str(), replay.which.c_str(), r.evolved.generation,
               trial_text(t.result, t.spec.trial_seed).c_str());
   std::printf("%s\n", rerun_verdict(r, "replayed", replay.identical).c_str());
-  write_page(t, out);
+  write_outputs(t, out);
   return 0;
 }
 
@@ -188,14 +279,48 @@ void add_replay_command(CLI::App& app, CommandRun& run) {
           ->check(CLI::Range(0, 1000000))
           ->capture_default_str();
   cmd->add_option("--out", o->out_path,
-                  "the page to write (HTML); with --run, default DIR/replay.html");
+                  "the page to write (HTML); with --run, default DIR/replay.html unless --video or "
+                  "--filmstrip is given");
+  cmd->add_option("--video", o->video_path,
+                  "also (or instead of the page) a video of the trial as the page plays it: "
+                  "FILE.gif or FILE.mp4 (the format from the extension); needs chromium and "
+                  "ffmpeg");
+  cmd->add_option("--filmstrip", o->filmstrip_path,
+                  "also (or instead of the page) a filmstrip for print: FILE.png, --frames "
+                  "moments side by side, each time under it; needs chromium and ffmpeg");
+  o->size_option = cmd->add_option("--video-size", o->video_size,
+                                   "WIDTHxHEIGHT of a video frame or a filmstrip tile, pixels "
+                                   "(16..3840 each; even for MP4)")
+                       ->capture_default_str();
+  o->fps_option = cmd->add_option("--fps", o->fps, "frames per second of the video")
+                      ->check(CLI::Range(1.0, 60.0))
+                      ->capture_default_str();
+  o->speed_option =
+      cmd->add_option("--speed", o->speed,
+                      "trial seconds per video second (2 = twice as fast: a 16 s trial in 8 s)")
+          ->check(CLI::Range(0.1, 16.0))
+          ->capture_default_str();
+  o->frames_option = cmd->add_option("--frames", o->frames,
+                                     "moments in the filmstrip, evenly spaced from 0 "
+                                     "to the end of the trial")
+                         ->check(CLI::Range(1, 24))
+                         ->capture_default_str();
   cmd->callback([&run, o, trial_options] {
     if (o->genome_path.empty() && o->run_dir.empty())
       throw CLI::ValidationError("replay", "needs a GENOME file or --run DIR");
     check_trial_options(o->spec, trial_options);
     o->trial_chosen = trial_options.any_given();
-    if (o->run_dir.empty() && o->out_path.empty())
-      throw CLI::ValidationError("replay", "needs --out FILE.html (the page to write)");
+    const bool video = !o->video_path.empty();
+    const bool filmstrip = !o->filmstrip_path.empty();
+    if (o->run_dir.empty() && o->out_path.empty() && !video && !filmstrip)
+      throw CLI::ValidationError(
+          "replay", "needs --out FILE.html (the page to write), --video or --filmstrip");
+    if (!video && (o->fps_option->count() > 0 || o->speed_option->count() > 0))
+      throw CLI::ValidationError("replay", "--fps and --speed need --video FILE");
+    if (!filmstrip && o->frames_option->count() > 0)
+      throw CLI::ValidationError("replay", "--frames needs --filmstrip FILE.png");
+    if (!video && !filmstrip && o->size_option->count() > 0)
+      throw CLI::ValidationError("replay", "--video-size needs --video or --filmstrip");
     run = [o] { return o->run_dir.empty() ? run_replay(*o) : run_replay_run(*o); };
   });
 }

@@ -8,6 +8,7 @@
 
 #include "common/errors.hpp"
 #include "common/text_file.hpp"
+#include "report/shell.hpp"
 
 namespace snakebot::report {
 
@@ -20,14 +21,6 @@ std::string fmt(const char* format, double value) {
 namespace fs = std::filesystem;
 
 namespace {
-
-// Single quotes for the shell: 'it'\''s'.
-std::string shell_quote(const std::string& s) {
-  std::string out = "'";
-  for (const char c : s)
-    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
 
 // gnuplot's error output (the shell created the file before running it).
 std::string error_text(const fs::path& p) {
@@ -154,7 +147,7 @@ FigureResult render_gnuplot(const fs::path& script, const std::string& stem, Ren
     r.message = "rendering not requested";
     return r;
   }
-  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+  if (!have_program("gnuplot")) {
     r.message =
         "gnuplot not found; run `gnuplot " + script.filename().string() + "` in " + dir.string();
     return r;

@@ -42,8 +42,8 @@ Progress::Progress(std::string what, std::string unit, std::size_t total, Progre
 std::string Progress::line(std::size_t done, double elapsed_s) const {
   const double share = total_ == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total_);
   char buf[256];
-  std::snprintf(buf, sizeof buf, "report: %s: %zu of %zu %s (%.0f%%), %s elapsed", what_.c_str(),
-                done, total_, unit_.c_str(), 100.0 * share, clock_text(elapsed_s).c_str());
+  std::snprintf(buf, sizeof buf, "%s: %zu of %zu %s (%.0f%%), %s elapsed", what_.c_str(), done,
+                total_, unit_.c_str(), 100.0 * share, clock_text(elapsed_s).c_str());
   std::string s = buf;
   if (done >= total_)
     s += ", done";

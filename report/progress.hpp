@@ -27,8 +27,9 @@ void say(const Feedback& f, const char* format, ...) __attribute__((format(print
 std::string clock_text(double seconds);
 
 // A progress line for `total` units of work: "report: robustness: 120 of 1140 trials (11%),
-// 0:14 elapsed, about 2:05 left". Drawn with a carriage return over itself, at most once every
-// `interval_s` seconds and once at the end (then a newline); never when hidden.
+// 0:14 elapsed, about 2:05 left" (`what` = "report: robustness", `unit` = "trials"). Drawn with a
+// carriage return over itself, at most once every `interval_s` seconds and once at the end (then a
+// newline); never when hidden.
 class Progress {
  public:
   using Clock = std::function<double()>;  // seconds, from any fixed origin

@@ -457,7 +457,7 @@ ReportExtras simulate_report_extras(const ExperimentFolder& ex, const fs::path& 
       const BestOfRun& g = usable[j.genome];
       jobs.push_back({&g.genome, &defs.at({g.approach, g.run}), unseen_corridor_trial(j.trial)});
     }
-    Progress progress("robustness", "trials", jobs.size(), feedback.progress);
+    Progress progress("report: robustness", "trials", jobs.size(), feedback.progress);
     std::vector<double> trial_fitness;
     for (const TrialResult& r : evaluator.evaluate(jobs, feedback, &progress))
       trial_fitness.push_back(r.fitness);

@@ -13,6 +13,9 @@ packages=(
 # its browser test (tests/scripts/replay_browser_test.py); nlohmann-json writes the page's data
 # (listed here too in case no other line lists it; apt ignores a repeated name).
 packages+=(libjs-three chromium nlohmann-json3-dev)
+# Videos and filmstrips of a trial (`snakebot replay --video/--filmstrip`): ffmpeg cuts the sheets
+# Chromium draws into frames and encodes them (and ffprobe checks them in their test).
+packages+=(ffmpeg)
 # MPICH beside Open MPI (Debian's alternatives keep Open MPI the default mpirun/mpicxx): CI builds
 # snakebot and its MPI and app tests against both (.ci/run; docs/slurm.md, "MPI libraries").
 packages+=(mpich libmpich-dev)

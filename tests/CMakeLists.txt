@@ -96,6 +96,13 @@ add_test(NAME replay_browser
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/replay_browser_test.py
           $<TARGET_FILE:snakebot> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(replay_browser PROPERTIES LABELS browser TIMEOUT 600)
+# Videos and filmstrips (tests/scripts/replay_video_test.py): `snakebot replay --video` and
+# `--filmstrip` with Chromium and ffmpeg, a GIF and an MP4 of the right format, size and frame
+# count whose frames differ, a filmstrip, and no temporary frames left, also when ffmpeg fails.
+add_test(NAME replay_video
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/replay_video_test.py
+          $<TARGET_FILE:snakebot> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(replay_video PROPERTIES LABELS browser TIMEOUT 300)
 
 # libFuzzer targets (tests/fuzz/), run for a bounded time by scripts/fuzz.sh.
 if(SNAKEBOT_FUZZ)

@@ -17,6 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kGenomes = std::string(SNAKEBOT_SOURCE_DIR) + "/configs/genomes/";
 const std::string kSmoke = std::string(SNAKEBOT_SOURCE_DIR) + "/configs/smoke.toml";
@@ -220,6 +221,68 @@ TEST(Replay, BadInputNeverWritesAPage) {
   EXPECT_EQ(trial_alone.exit_code, 2) << trial_alone.output;
   EXPECT_TRUE(untouched());
   EXPECT_FALSE(fs::exists(page + ".tmp"));
+}
+
+// --video and --filmstrip: every option checked before the trial, an existing file left alone,
+// and a missing program named with the command that installs it (a failure of the machine, exit
+// 1). Rendering itself is tested in a browser (tests/scripts/replay_video_test.py).
+TEST(Replay, BadVideoOptionsNeverWriteAFile) {
+  const std::string dir = scratch_dir("replay_video_errors");
+  const std::string good = kGenomes + "sidewinder.xml";
+  const std::string gif = dir + "/gait.gif";
+  std::ofstream(gif) << "an earlier video";
+  const struct {
+    std::string args;
+    std::string says;
+  } cases[] = {
+      {"--video " + dir + "/gait.avi", ".gif or .mp4"},
+      {"--video " + dir + "/gait", ".gif or .mp4"},
+      {"--video " + dir + "/gait.mp4 --video-size 321x180", "even width and height"},
+      {"--video " + gif + " --video-size 10x10", "16..3840"},
+      {"--video " + gif + " --video-size big", "WIDTHxHEIGHT"},
+      {"--video " + gif + " --fps 0", "--fps"},
+      {"--video " + gif + " --speed 100", "--speed"},
+      {"--video " + dir + "/none/gait.gif", "does not exist"},
+      {"--video " + dir, "is a folder"},
+      {"--filmstrip " + dir + "/strip.jpg", "a filmstrip is a PNG"},
+      {"--filmstrip " + dir + "/strip.png --frames 0", "--frames"},
+      {"--out " + dir + "/p.html --fps 5", "--fps and --speed need --video"},
+      {"--video " + gif + " --frames 3", "--frames needs --filmstrip"},
+      {"--out " + dir + "/p.html --video-size 320x180", "--video-size needs"},
+  };
+  for (const auto& c : cases) {
+    const CommandResult r = run_command(snakebot_command("replay " + good + " " + c.args));
+    EXPECT_EQ(r.exit_code, 2) << c.args << ": " << r.output;
+    EXPECT_THAT(r.output, HasSubstr(c.says)) << c.args;
+  }
+  EXPECT_EQ(slurp(gif), "an earlier video");
+  EXPECT_FALSE(fs::exists(dir + "/p.html"));
+
+  // A PATH with a chromium but no ffmpeg, then one with neither (each with `env`, which
+  // snakebot_command starts the command with).
+  const auto path_with = [&](const std::string& name, bool chromium) {
+    const std::string bin = dir + "/" + name;
+    fs::create_directories(bin);
+    fs::create_symlink("/usr/bin/env", bin + "/env");
+    if (chromium) {
+      std::ofstream(bin + "/chromium") << "#!/bin/sh\nexit 1\n";
+      fs::permissions(bin + "/chromium", fs::perms::owner_all);
+    }
+    return "PATH=" + bin + " ";
+  };
+  const CommandResult no_ffmpeg =
+      run_command(path_with("bin1", true) + snakebot_command("replay " + good + " --video " + gif));
+  EXPECT_EQ(no_ffmpeg.exit_code, 1) << no_ffmpeg.output;
+  EXPECT_THAT(no_ffmpeg.output, HasSubstr("ffmpeg not found"));
+  EXPECT_THAT(no_ffmpeg.output, HasSubstr("apt-get install ffmpeg"));
+  EXPECT_THAT(no_ffmpeg.output, Not(HasSubstr("fitness")));  // before the trial
+  const CommandResult no_chromium =
+      run_command(path_with("bin2", false) +
+                  snakebot_command("replay " + good + " --filmstrip " + dir + "/s.png"));
+  EXPECT_EQ(no_chromium.exit_code, 1) << no_chromium.output;
+  EXPECT_THAT(no_chromium.output, HasSubstr("chromium not found"));
+  EXPECT_THAT(no_chromium.output, HasSubstr("apt-get install chromium"));
+  EXPECT_EQ(slurp(gif), "an earlier video");
 }
 
 }  // namespace

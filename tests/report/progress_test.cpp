@@ -25,7 +25,7 @@ TEST(Progress, DrawsEveryIntervalAndAtTheEndWithTheTimeLeft) {
   ASSERT_NE(out, nullptr);
   double now = 100.0;
   Progress p(
-      "robustness", "trials", 10, ProgressDisplay::Shown, out, [&] { return now; }, 2.0);
+      "report: robustness", "trials", 10, ProgressDisplay::Shown, out, [&] { return now; }, 2.0);
   p.advance(0);
   now = 101.0;
   p.advance(1);  // within 2 s of the last line: not drawn
@@ -43,7 +43,7 @@ TEST(Progress, DrawsEveryIntervalAndAtTheEndWithTheTimeLeft) {
 TEST(Progress, HiddenDrawsNothing) {
   std::FILE* out = std::tmpfile();
   ASSERT_NE(out, nullptr);
-  Progress p("robustness", "trials", 3, ProgressDisplay::Hidden, out, [] { return 0.0; });
+  Progress p("report: robustness", "trials", 3, ProgressDisplay::Hidden, out, [] { return 0.0; });
   p.advance(0);
   p.advance(3);
   EXPECT_EQ(contents(out), "");
@@ -56,7 +56,7 @@ TEST(Progress, ClockText) {
   EXPECT_EQ(clock_text(754), "12:34");
   EXPECT_EQ(clock_text(3723), "1:02:03");
   EXPECT_EQ(clock_text(-5), "0:00");
-  const Progress p("x", "trials", 4, ProgressDisplay::Hidden, nullptr, [] { return 0.0; });
+  const Progress p("report: x", "trials", 4, ProgressDisplay::Hidden, nullptr, [] { return 0.0; });
   EXPECT_EQ(p.line(1, 30.0), "report: x: 1 of 4 trials (25%), 0:30 elapsed, about 1:30 left");
 }
 
