@@ -123,6 +123,18 @@ Outputs checked_outputs(const ReplayOptions& o, const std::string& default_page)
     f.frames = o.frames;
     out.filmstrip = f;
   }
+  // One file written twice would keep only the last.
+  const auto same = [](const fs::path& a, const fs::path& b) {
+    return fs::absolute(a).lexically_normal() == fs::absolute(b).lexically_normal();
+  };
+  if (!out.page.empty()) {
+    if (out.video && same(out.video->out, out.page))
+      throw InputError("--video " + o.video_path +
+                       " is also the page's file (--out); give two names");
+    if (out.filmstrip && same(out.filmstrip->out, out.page))
+      throw InputError("--filmstrip " + o.filmstrip_path +
+                       " is also the page's file (--out); give two names");
+  }
   out.tools = report::find_video_tools();
   return out;
 }

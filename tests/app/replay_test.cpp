@@ -249,6 +249,7 @@ TEST(Replay, BadVideoOptionsNeverWriteAFile) {
       {"--out " + dir + "/p.html --fps 5", "--fps and --speed need --video"},
       {"--video " + gif + " --frames 3", "--frames needs --filmstrip"},
       {"--out " + dir + "/p.html --video-size 320x180", "--video-size needs"},
+      {"--out " + gif + " --video " + gif, "also the page's file"},
   };
   for (const auto& c : cases) {
     const CommandResult r = run_command(snakebot_command("replay " + good + " " + c.args));
