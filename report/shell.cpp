@@ -1,5 +1,6 @@
 #include "report/shell.hpp"
 
+#include <csignal>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -27,6 +28,11 @@ int run_logged(const std::string& command, const std::filesystem::path& log) {
   const int status = std::system(full.c_str());
   if (status == -1) return -1;
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+bool interrupted(int status) {
+  // A program killed by a signal: sh exits with 128 + its number.
+  return status == 128 + SIGINT || status == 128 + SIGTERM;
 }
 
 std::string log_tail(const std::filesystem::path& path, std::size_t max_chars) {

@@ -17,6 +17,10 @@ bool have_program(const std::string& name);
 // status (0 = success).
 int run_logged(const std::string& command, const std::filesystem::path& log);
 
+// Whether a status of run_logged() says the program was stopped by SIGINT or SIGTERM (ctrl-C
+// reaches the whole foreground group: the program and us).
+bool interrupted(int status);
+
 // The last `max_chars` characters of the text file `path` ("" if it cannot be read): what an
 // error message quotes of a program's log.
 std::string log_tail(const std::filesystem::path& path, std::size_t max_chars = 600);

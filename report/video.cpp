@@ -121,6 +121,7 @@ void screenshot(const VideoTools& tools, const fs::path& page, const std::string
                                                    window_h, png, profile, timeout_s),
                                   log);
     fs::remove_all(profile, ignored);
+    if (interrupted(status)) throw RuntimeFailure("interrupted while Chromium drew the frames");
     const std::string failed = page_error(log);
     if (!failed.empty())
       throw RuntimeFailure("the replay page could not draw the frames: " + failed);
@@ -139,6 +140,7 @@ void screenshot(const VideoTools& tools, const fs::path& page, const std::string
 // Runs an ffmpeg command; RuntimeFailure quoting its errors when it fails.
 void run_ffmpeg(const std::string& command, const fs::path& log, const fs::path& out) {
   const int status = run_logged(command, log);
+  if (interrupted(status)) throw RuntimeFailure("interrupted while ffmpeg made " + out.string());
   if (status != 0)
     throw RuntimeFailure("ffmpeg failed (exit status " + std::to_string(status) + ") making " +
                          out.string() + ": " + log_tail(log));
