@@ -14,13 +14,6 @@ int PhysicsDef::control_steps() const {
   return static_cast<int>(std::lround(trial_duration_s / control_step_s));
 }
 
-PhysicsDef default_physics_def() {
-  return PhysicsDef{};
-}
-SceneDef default_scene_def() {
-  return SceneDef{};
-}
-
 SceneDef scene_def(ScenePreset preset) {
   SceneDef s;
   s.preset = preset;
@@ -43,9 +36,6 @@ std::string_view name(ScenePreset p) {
 
 std::string_view name(CorridorExit e) {
   return e == CorridorExit::Open ? "open" : "ends_trial";
-}
-TerminalUnits default_terminal_units() {
-  return TerminalUnits{};
 }
 SimDef default_sim_def() {
   return SimDef{};

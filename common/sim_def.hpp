@@ -131,9 +131,6 @@ struct SimDef {
   bool operator==(const SimDef&) const = default;
 };
 
-PhysicsDef default_physics_def();
-SceneDef default_scene_def();
-TerminalUnits default_terminal_units();
 SimDef default_sim_def();
 
 // Reads the sub-tables [physics], [scene] and [controller] of a config (absent keys keep their

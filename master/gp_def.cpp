@@ -26,10 +26,6 @@ std::string_view gt_construction_name(GtConstruction c) {
   return c == GtConstruction::Preserving ? "preserving" : "literal";
 }
 
-std::string_view seed_assignment_name(SeedAssignment a) {
-  return a == SeedAssignment::RoundRobin ? "round_robin" : "random";
-}
-
 GpDef read_gp_def(TableReader& t) {
   GpDef d;
   const auto count = [&](std::string_view key, std::size_t fallback, std::int64_t lo,

@@ -87,7 +87,6 @@ TreeLimits gt_tree_bound(const TreeLimits& seed, int control_depth, GtConstructi
 // calls finish() so that an unknown key is an error. Errors are InputErrors naming file, line, key.
 GpDef read_gp_def(TableReader& gp_table);
 
-std::string_view seed_assignment_name(SeedAssignment a);
 std::string_view gt_construction_name(GtConstruction c);  // "preserving", "literal"
 
 }  // namespace snakebot
