@@ -1,47 +1,25 @@
-// What several benchmark programs share: the shipped sidewinder built in code (so that a bench
-// needs no file) and the median of a sample.
+// What several benchmark programs share: the shipped sidewinder and the median of a sample.
 #pragma once
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "common/genome.hpp"
+#include "common/genome_xml.hpp"
 
 namespace snakebot::bench {
 
-// configs/genomes/sidewinder.xml (Eq. 1 on the vertical actuators, a phase-shifted copy on the
-// horizontal ones; tests/worker/trial_test.cpp checks it is the file's genome); with `with_lrf`,
-// 0 x LRF is added to the horizontal tree: the same trajectory bit for bit, plus the cost of
-// casting the 15 rays every control step.
+// configs/genomes/sidewinder.xml, read from the source tree (the one copy, which the tests read
+// too): Eq. 1 on the vertical actuators, a phase-shifted copy on the horizontal ones. With
+// `with_lrf`, 0 x LRF is added to the horizontal tree: the same trajectory bit for bit
+// (tests/worker/trial_test.cpp checks it), plus the cost of casting the 15 rays every control step.
 inline Genome sidewinder(bool with_lrf = false) {
-  const auto op = [](Symbol s) { return Node{s, 0.0}; };
-  const auto k = [](double v) { return Node{Symbol::Constant, v}; };
-  Genome g;
-  g.vertical.nodes = {op(Symbol::Mul),  k(0.5),          op(Symbol::Sin),
-                      op(Symbol::Add),  op(Symbol::Add), op(Symbol::SegmentId),
-                      op(Symbol::Time), k(0.0)};
-  g.horizontal.nodes = {op(Symbol::Sub),
-                        op(Symbol::Mul),
-                        k(-0.2656),
-                        op(Symbol::Mul),
-                        k(0.5),
-                        op(Symbol::Sin),
-                        op(Symbol::Add),
-                        op(Symbol::Add),
-                        op(Symbol::SegmentId),
-                        op(Symbol::Time),
-                        k(0.0),
-                        op(Symbol::Mul),
-                        k(0.3238),
-                        op(Symbol::Cos),
-                        op(Symbol::Add),
-                        op(Symbol::Add),
-                        op(Symbol::SegmentId),
-                        op(Symbol::Time),
-                        k(0.0)};
+  Genome g = read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/configs/genomes/sidewinder.xml");
   if (with_lrf) {
+    const auto op = [](Symbol s) { return Node{s, 0.0}; };
     g.horizontal.nodes.insert(g.horizontal.nodes.begin(), op(Symbol::Add));
-    for (const Node& n : {op(Symbol::Mul), k(0.0), op(Symbol::Lrf)})
+    for (const Node& n : {op(Symbol::Mul), Node{Symbol::Constant, 0.0}, op(Symbol::Lrf)})
       g.horizontal.nodes.push_back(n);
     g.lrf.alleles = {128, 255, 0};  // perpendicular, 2 m, always active
   }

@@ -1,9 +1,11 @@
-// Genomes built in code for the worker tests.
+// Genomes for the worker tests: built in code, or the shipped ones read from configs/genomes/.
 #pragma once
 
 #include <initializer_list>
+#include <string>
 
 #include "common/genome.hpp"
+#include "common/genome_xml.hpp"
 
 namespace snakebot::testing {
 
@@ -17,20 +19,10 @@ inline Tree tree(std::initializer_list<Node> nodes) {
   return Tree{std::vector<Node>(nodes)};
 }
 
-// The shipped configs/genomes/sidewinder.xml, in code: Eq. 1 on the vertical actuators,
-//   v = 0.5 sin(ID + time + 0), h = -0.2656 (0.5 sin(ID + time + 0)) - 0.3238 cos(ID + time + 0)
-// i.e. h = 0.35 sin(ID + time - 1.96), a phase-shifted copy of v (the version-1 sidewinder, whose
-// ADF is replaced by the tree it stood for).
+// The shipped sidewinder, read from configs/genomes/sidewinder.xml (the one copy, which the
+// benchmarks read too): Eq. 1 on the vertical actuators, a phase-shifted copy on the horizontal.
 inline Genome sidewinder() {
-  Genome g;
-  g.vertical = tree({op(Symbol::Mul), k(0.5), op(Symbol::Sin), op(Symbol::Add), op(Symbol::Add),
-                     op(Symbol::SegmentId), op(Symbol::Time), k(0.0)});
-  g.horizontal =
-      tree({op(Symbol::Sub), op(Symbol::Mul), k(-0.2656), op(Symbol::Mul), k(0.5), op(Symbol::Sin),
-            op(Symbol::Add), op(Symbol::Add), op(Symbol::SegmentId), op(Symbol::Time), k(0.0),
-            op(Symbol::Mul), k(0.3238), op(Symbol::Cos), op(Symbol::Add), op(Symbol::Add),
-            op(Symbol::SegmentId), op(Symbol::Time), k(0.0)});
-  return g;
+  return read_genome_file(std::string(SNAKEBOT_SOURCE_DIR) + "/configs/genomes/sidewinder.xml");
 }
 
 // Both trees the constant `value` (rad).

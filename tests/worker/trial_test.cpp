@@ -34,15 +34,13 @@ TEST_F(TrialTest, AMotionlessGenomeScoresAboutZero) {
 
 const std::string kSidewinderPath = SNAKEBOT_SOURCE_DIR "/configs/genomes/sidewinder.xml";
 
-TEST_F(TrialTest, TheShippedSidewinderIsTheTestsSidewinder) {
+// The shipped sidewinder senses nothing, and the benchmarks' variant with its 0 x LRF term
+// follows the same trajectory bit for bit.
+TEST_F(TrialTest, TheShippedSidewinderSensesNothingAndItsLrfVariantMovesTheSame) {
   const Genome g = read_genome_file(kSidewinderPath, GenomeRules{Sensing::Off, TreeLimits{}});
-  EXPECT_EQ(g.horizontal, testing::sidewinder().horizontal);
-  EXPECT_EQ(g.vertical, testing::sidewinder().vertical);
   EXPECT_FALSE(g.horizontal.contains(Symbol::Lrf) || g.vertical.contains(Symbol::Lrf));
   EXPECT_FALSE(g.horizontal.contains(Symbol::Adf) || g.vertical.contains(Symbol::Adf));
-  // The benchmarks' copy too, and with its 0 x LRF term the same trajectory bit for bit.
-  EXPECT_EQ(g.horizontal, bench::sidewinder().horizontal);
-  EXPECT_EQ(g.vertical, bench::sidewinder().vertical);
+  EXPECT_TRUE(bench::sidewinder(true).horizontal.contains(Symbol::Lrf));
   TrialRunner runner(SimDef{});
   const TrialSpec rough{SceneSpec{SceneKind::Corridor, Terrain::Rough, 1}, 3};
   EXPECT_EQ(runner.run(bench::sidewinder(true), rough).pose_hash,
