@@ -21,6 +21,7 @@
 
 #include "common/checkpoint.hpp"
 #include "common/errors.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot::testing {
 
@@ -339,12 +340,7 @@ int stats_rows(const std::string& run_dir) {
 }
 
 std::string scratch_dir(const std::string& name) {
-  // The process id keeps concurrent test runs (two build folders, CTest -j) apart.
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("snakebot_test_" + std::to_string(getpid()) + "_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
+  return fresh_scratch_dir(name).string();
 }
 
 }  // namespace snakebot::testing

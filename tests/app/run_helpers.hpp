@@ -12,6 +12,7 @@
 #include "common/run_status.hpp"
 #include "support/files.hpp"
 #include "support/run_folder_fixture.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot::testing {
 
@@ -85,7 +86,8 @@ struct MidRunSignal {
 std::string results_digest(const std::string& run_dir);
 // Number of data rows in stats.csv (0 if absent).
 int stats_rows(const std::string& run_dir);
-// A fresh scratch folder under the temporary directory, unique to this process.
+// fresh_scratch_dir(name) (support/scratch_dir.hpp) as text: a fresh folder unique to this
+// process, left for the next run of the test to remove.
 std::string scratch_dir(const std::string& name);
 
 }  // namespace snakebot::testing

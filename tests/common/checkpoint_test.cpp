@@ -11,6 +11,7 @@
 
 #include "common/errors.hpp"
 #include "common/text_file.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -167,9 +168,7 @@ TEST(Checkpoint, OneWithoutAHallOfFameReadsWithNone) {
 }
 
 TEST(Checkpoint, WriteKeepsThePreviousOne) {
-  const fs::path dir = fs::temp_directory_path() / "snakebot_checkpoint_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = testing::fresh_scratch_dir("checkpoint");
   CheckpointState s = sample();
   write_checkpoint(dir.string(), s);
   EXPECT_FALSE(fs::exists(dir / kPreviousCheckpointFile));
@@ -190,9 +189,7 @@ TEST(Checkpoint, WriteKeepsThePreviousOne) {
 // only good checkpoint: the next write must not copy the damaged one over it (a crash or a full
 // disk before the new checkpoint.xml is complete would leave no valid checkpoint).
 TEST(Checkpoint, ADamagedCheckpointIsNeverCopiedOverThePreviousOne) {
-  const fs::path dir = fs::temp_directory_path() / "snakebot_checkpoint_damaged_test";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = testing::fresh_scratch_dir("checkpoint_damaged");
   CheckpointState s = sample();
   EXPECT_EQ(write_checkpoint(dir.string(), s), CheckpointRotation::First);
   s.generation = 8;

@@ -9,6 +9,7 @@
 
 #include "common/genome_xml.hpp"
 #include "common/random_genome.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -26,23 +27,17 @@ bool valid(const std::string& file) {
   return std::system(command.c_str()) == 0;
 }
 
-class GenomeSchema : public ::testing::Test {
+class GenomeSchema : public testing::ScratchDirTest {
  protected:
   void SetUp() override {
     if (!have_xmllint()) GTEST_SKIP() << "xmllint not installed (apt package libxml2-utils)";
-    dir_ = std::filesystem::temp_directory_path() /
-           (std::string("snakebot_schema_test_") + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override {
-    if (!dir_.empty()) std::filesystem::remove_all(dir_);
+    testing::ScratchDirTest::SetUp();
   }
   std::string write(const std::string& name, const std::string& text) {
     const std::string path = (dir_ / name).string();
     std::ofstream(path) << text;
     return path;
   }
-  std::filesystem::path dir_;
 };
 
 TEST_F(GenomeSchema, ShippedGenomesAreValidAndReadable) {

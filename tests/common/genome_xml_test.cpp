@@ -13,6 +13,7 @@
 #include "common/errors.hpp"
 #include "common/random_genome.hpp"
 #include "common/tree_eval.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -224,10 +225,7 @@ TEST(GenomeXml, EmbeddedPoolRoundTrip) {
 }
 
 TEST(GenomeXml, FilesAreWrittenAtomicallyAndRead) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   (std::string("snakebot_genome_xml_test_") + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const auto dir = testing::fresh_scratch_dir("genome_xml");
   const Genome g = genome_from_xml(kExample, "example");
   const std::string path = (dir / "g.xml").string();
   write_genome_file(path, g);

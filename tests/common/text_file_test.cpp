@@ -14,6 +14,7 @@
 #include "common/errors.hpp"
 #include "support/files.hpp"
 #include "support/input_error.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -22,11 +23,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("snakebot-text-file-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
+  return testing::fresh_scratch_dir("text_file_" + name);
 }
 
 // Names in `dir` other than `keep`: temporary files left behind.

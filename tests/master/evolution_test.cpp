@@ -27,6 +27,7 @@
 #include "support/files.hpp"
 #include "support/input_error.hpp"
 #include "support/run_folder_fixture.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -104,10 +105,7 @@ RunConfig config(const std::vector<std::string>& overrides) {
 }
 
 std::string scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("snakebot_evolution_test_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(dir);
-  return dir.string();
+  return (testing::fresh_scratch_dir("evolution_" + name) / "run").string();
 }
 
 // The (stage, generation) of each batch of a run that never stops early: stage-1 generations,

@@ -10,6 +10,7 @@
 
 #include "common/errors.hpp"
 #include "support/files.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -21,9 +22,7 @@ const std::string kSmoke = std::string(SNAKEBOT_SOURCE_DIR) + "/configs/smoke.to
 
 // A design file in a fresh folder.
 std::string design(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / ("snakebot_experiment_test_" + name);
-  fs::remove_all(dir);
-  const fs::path p = dir / "design.toml";
+  const fs::path p = testing::fresh_scratch_dir("experiment_" + name) / "design.toml";
   testing::spit(p, text);
   return p.string();
 }

@@ -19,6 +19,7 @@
 #include "common/genome_xml.hpp"
 #include "master/evolution.hpp"
 #include "support/input_error.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -72,14 +73,13 @@ struct Checkpoints {
 };
 
 CheckpointState checkpoint_of(const RunConfig& c, const std::string& name, std::size_t stop_at) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("snakebot_run_checkpoint_test_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(dir);
+  const fs::path scratch = testing::fresh_scratch_dir("run_checkpoint_" + name);
+  const fs::path dir = scratch / "run";
   HashEvaluator e(stop_at);
   EXPECT_EQ(start_run(c, dir.string(), e),
             stop_at == 0 ? EvolveOutcome::Finished : EvolveOutcome::Stopped);
   CheckpointState cp = read_checkpoint((dir / kCheckpointFile).string());
-  fs::remove_all(dir);
+  fs::remove_all(scratch);
   return cp;
 }
 

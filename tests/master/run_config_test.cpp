@@ -13,6 +13,7 @@
 #include "common/errors.hpp"
 #include "support/files.hpp"
 #include "support/input_error.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -143,8 +144,7 @@ TEST(RunConfig, RefusalsNameTheKeyAndTheLine) {
 
 // An empty config would run every default (a paper-size run): refused, with or without --set.
 TEST(RunConfig, AnEmptyConfigFileIsRefused) {
-  const std::filesystem::path file =
-      std::filesystem::temp_directory_path() / "snakebot_run_config_test" / "empty.toml";
+  const std::filesystem::path file = testing::fresh_scratch_dir("run_config_empty") / "empty.toml";
   for (const char* text : {"", "\n  \n", "# only a comment\n"}) {
     testing::spit(file, text);
     const std::string e = testing::input_error_of([&] { load_run_config(file.string(), {}, ""); });
@@ -156,8 +156,7 @@ TEST(RunConfig, AnEmptyConfigFileIsRefused) {
 }
 
 TEST(RunConfig, SetAndSeedOverrideTheFile) {
-  const std::filesystem::path file =
-      std::filesystem::temp_directory_path() / "snakebot_run_config_test" / "run.toml";
+  const std::filesystem::path file = testing::fresh_scratch_dir("run_config_set") / "run.toml";
   testing::spit(file, "[run]\nseed = 5\n[fitness]\ntrials = 2\n");
   const RunConfig plain = load_run_config(file.string(), {}, "");
   EXPECT_EQ(plain.seed, 5u);

@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "common/errors.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot::report {
 namespace {
@@ -63,17 +64,7 @@ double number_after(const std::string& text, const std::string& key) {
   return at == std::string::npos ? std::nan("") : std::atof(text.c_str() + at + key.size());
 }
 
-class Figure6Test : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("snakebot-fig6-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
-};
+class Figure6Test : public testing::ScratchDirTest {};
 
 TEST_F(Figure6Test, WritesTrajectoryAndTheMapOfTheKindsPresent) {
   write_trajectory_figures(dir_, {panel("fig6_gt", 3.5, true)}, Rendering::ScriptsOnly);
