@@ -1,10 +1,14 @@
 // `snakebot eval` on a pool file (every genome, in file order, each as the same genome evaluated
 // alone, or one of them with --genome K), on a run's hall of fame (each genome re-run in the
 // trials that scored it gives back its recorded fitness) and `snakebot eval --run DIR` (the
-// same for a run's best genome), with their errors (exit 2).
+// same for a run's best genome), with their errors (exit 2); `snakebot eval` of one genome gives
+// the bits of the same trial run in this process, and its own errors.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cinttypes>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -13,6 +17,8 @@
 #include "common/genome_xml.hpp"
 #include "common/hall_of_fame.hpp"
 #include "run_helpers.hpp"
+#include "worker/ode_fixture.hpp"
+#include "worker/trial.hpp"
 
 namespace snakebot::testing {
 namespace {
@@ -318,6 +324,87 @@ TEST(EvalHallOfFame, EachGenomeReRunsInTheTrialsThatScoredIt) {
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_THAT(bad.output, HasSubstr(copy + ":"));
   EXPECT_THAT(bad.output, HasSubstr(": <entry> attribute rank=\"5\" is not its place 2"));
+}
+
+// `snakebot eval` in a process of its own gives the same bits as the trial run in this one.
+class EvalProcessTest : public OdeTest {};
+
+const std::string kSidewinder = kGenomes + "sidewinder.xml";
+
+TEST_F(EvalProcessTest, AnotherProcessGivesTheSameBitsAsThisOne) {
+  const std::string config = scratch_dir("eval_bits") + "/short.toml";
+  std::ofstream(config) << "[physics]\ntrial_duration_s = 2.0\n";
+  const CommandResult r = run_command(
+      snakebot_command("eval " + kSidewinder +
+                       " --scene corridor --rough --map-seed 4 --trial-seed 9 --trials 2 "
+                       "--json --config " +
+                       config));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  SimDef def;
+  def.physics.trial_duration_s = 2.0;
+  TrialRunner runner(def);
+  const SceneSpec scene{SceneKind::Corridor, Terrain::Rough, 4};
+  const Genome g = read_genome_file(kSidewinder);
+  for (std::uint64_t seed : {9u, 10u}) {
+    const TrialResult t = runner.run(g, TrialSpec{scene, seed});
+    char hash[40];
+    std::snprintf(hash, sizeof hash, "\"pose_hash\": \"%016" PRIx64 "\"", t.pose_hash);
+    EXPECT_THAT(r.output, HasSubstr(hash)) << "trial seed " << seed;
+    char height[80];
+    std::snprintf(height, sizeof height, "\"peak_height_m\": %.17g, ", t.peak_height_m);
+    EXPECT_THAT(r.output, HasSubstr(height)) << "trial seed " << seed;
+    EXPECT_GE(t.peak_height_m, def.physics.segment_radius_m);
+    char seed_text[40];
+    std::snprintf(seed_text, sizeof seed_text, "\"trial_seed\": %" PRIu64, seed);
+    EXPECT_THAT(r.output, HasSubstr(seed_text));
+  }
+  // The summary is the mean and minimum of exactly these trials' fitness.
+  const double f9 = runner.run(g, TrialSpec{scene, 9}).fitness;
+  const double f10 = runner.run(g, TrialSpec{scene, 10}).fitness;
+  char summary[120];
+  std::snprintf(summary, sizeof summary, "\"fitness_mean\": %.17g, \"fitness_min\": %.17g",
+                (f9 + f10) / 2.0, std::min(f9, f10));
+  EXPECT_THAT(r.output, HasSubstr(summary));
+  EXPECT_THAT(r.output, HasSubstr("\"fitness_sd\": "));
+}
+
+TEST(EvalCommand, WritesTheTrajectory) {
+  const std::string dir = scratch_dir("eval_trajectory");
+  const std::string config = dir + "/tiny.toml";
+  std::ofstream(config) << "[physics]\ntrial_duration_s = 0.2\n";
+  const std::string csv = dir + "/traj.csv";
+  const CommandResult r = run_command(
+      snakebot_command("eval " + kSidewinder + " --trajectory " + csv + " --config " + config));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("fitness over 1 trial: mean"));
+  std::ifstream in(csv);
+  int lines = 0;
+  for (std::string line; std::getline(in, line);)
+    ++lines;
+  EXPECT_EQ(lines, 1 + 6);  // header, the start and 5 control steps
+}
+
+TEST(EvalCommand, AMalformedGenomeNamesFileAndLineAndExitsWith2) {
+  const std::string bad = scratch_dir("eval_malformed") + "/bad.xml";
+  std::ofstream(bad) << "<?xml version=\"1.0\"?>\n<genome version=\"2\">\n  <lrf orientation=\"1\" "
+                        "range=\"2\" threshold=\"3\"/>\n  <horizontal><sin/></horizontal>\n"
+                        "  <vertical><const value=\"0\"/></vertical>\n</genome>\n";
+  const CommandResult r = run_command(snakebot_command("eval " + bad));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("bad.xml:4"));
+}
+
+TEST(EvalCommand, BadOptionsAndConfigsExitWith2) {
+  EXPECT_EQ(run_command(snakebot_command("eval " + kSidewinder + " --scene maze")).exit_code, 2);
+  EXPECT_EQ(run_command(snakebot_command("eval " + kSidewinder + " --trials 0")).exit_code, 2);
+  const std::string config = scratch_dir("eval_typo") + "/typo.toml";
+  std::ofstream(config) << "[physics]\nservo_gain = 3\n";
+  const CommandResult r =
+      run_command(snakebot_command("eval " + kSidewinder + " --config " + config));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.output, HasSubstr("typo.toml:2"));
+  EXPECT_THAT(r.output, HasSubstr("physics.servo_gain"));
+  EXPECT_EQ(run_command(snakebot_command("eval /nonexistent/genome.xml")).exit_code, 2);
 }
 
 }  // namespace

@@ -1,45 +1,25 @@
 // `snakebot show`: runs the built executable on the shipped example genomes and on bad files.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <sys/wait.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "common/genome_xml.hpp"
 #include "common/hall_of_fame.hpp"
+#include "run_helpers.hpp"
 
+namespace snakebot::testing {
 namespace {
 
 using ::testing::HasSubstr;
 
-struct CommandResult {
-  int exit_code;
-  std::string output;  // stdout and stderr
-};
-
-CommandResult run_snakebot(const std::string& args) {
-  const std::string command = std::string(SNAKEBOT_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (pipe == nullptr) return {-1, "popen failed"};
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (const std::size_t n = std::fread(buf.data(), 1, buf.size(), pipe))
-    out.append(buf.data(), n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
-
 const std::string kGenomes = std::string(SNAKEBOT_SOURCE_DIR) + "/configs/genomes/";
 
 TEST(ShowCommand, PrintsSimplifiedTreesAndDecodedLrf) {
-  const CommandResult r = run_snakebot("show " + kGenomes + "stage1-sidewinder.xml");
+  const CommandResult r =
+      run_command(snakebot_command("show " + kGenomes + "stage1-sidewinder.xml"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(
       r.output,
@@ -55,14 +35,15 @@ TEST(ShowCommand, PrintsSimplifiedTreesAndDecodedLrf) {
 }
 
 TEST(ShowCommand, RawPrintsTheTreesAsStored) {
-  const CommandResult r = run_snakebot("show --raw " + kGenomes + "stage1-sidewinder.xml");
+  const CommandResult r =
+      run_command(snakebot_command("show --raw " + kGenomes + "stage1-sidewinder.xml"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("  (0.25 + 0.25) * sin(time * 1 - segment_id * 0.6)\n"));
   EXPECT_THAT(r.output, HasSubstr("  0.3 * cos(time - segment_id * 0.6 + 0)\n"));
 }
 
 TEST(ShowCommand, ShowsEveryGenomeOfAPool) {
-  const CommandResult r = run_snakebot("show " + kGenomes + "pool-example.xml");
+  const CommandResult r = run_command(snakebot_command("show " + kGenomes + "pool-example.xml"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("genome 0 (0..1)"));
   EXPECT_THAT(r.output, HasSubstr("genome 1 (0..1)"));
@@ -70,58 +51,59 @@ TEST(ShowCommand, ShowsEveryGenomeOfAPool) {
 }
 
 TEST(ShowCommand, BadFileNamesFileAndLineAndExitsWithTwo) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   (std::string("snakebot_show_test_") + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / "bad.xml").string();
+  const std::string dir = scratch_dir("show_bad");
+  const std::string path = dir + "/bad.xml";
   std::ofstream(path)
       << "<genome version=\"1\">\n  <lrf orientation=\"1\" range=\"2\" threshold=\"3\"/>\n"
          "  <horizontal><adf/></horizontal>\n  <vertical><pi/></vertical>\n</genome>\n";
-  const CommandResult r = run_snakebot("show " + path);
+  const CommandResult r = run_command(snakebot_command("show " + path));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.output, HasSubstr(path + ":3: <adf/> is allowed only in the vertical tree"));
-  const CommandResult missing = run_snakebot("show " + (dir / "missing.xml").string());
+  const CommandResult missing = run_command(snakebot_command("show " + dir + "/missing.xml"));
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_THAT(missing.output, HasSubstr("missing.xml: cannot open"));
-  std::filesystem::remove_all(dir);
 }
 
 // --genome K picks one genome of a pool, numbered as `show` prints them; out of range is exit 2
 // with the range.
 TEST(ShowCommand, GenomeKPicksOneGenomeOfAPool) {
-  const CommandResult r = run_snakebot("show " + kGenomes + "pool-example.xml --genome 1");
+  const CommandResult r =
+      run_command(snakebot_command("show " + kGenomes + "pool-example.xml --genome 1"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("genome 1 (0..1) in " + kGenomes + "pool-example.xml"));
   EXPECT_EQ(r.output.find("genome 0 (0..1)"), std::string::npos) << r.output;
-  const CommandResult out = run_snakebot("show " + kGenomes + "pool-example.xml --genome 2");
+  const CommandResult out =
+      run_command(snakebot_command("show " + kGenomes + "pool-example.xml --genome 2"));
   EXPECT_EQ(out.exit_code, 2) << out.output;
   EXPECT_THAT(out.output, HasSubstr("--genome 2: " + kGenomes +
                                     "pool-example.xml holds 2 genomes, 0..1; give one of them"));
-  const CommandResult one = run_snakebot("show " + kGenomes + "sidewinder.xml --genome 1");
+  const CommandResult one =
+      run_command(snakebot_command("show " + kGenomes + "sidewinder.xml --genome 1"));
   EXPECT_EQ(one.exit_code, 2) << one.output;
   EXPECT_THAT(one.output, HasSubstr("holds one genome, 0; give one of them"));
-  EXPECT_EQ(run_snakebot("show " + kGenomes + "sidewinder.xml --genome 0").exit_code, 0);
-  EXPECT_EQ(run_snakebot("show " + kGenomes + "sidewinder.xml --genome -1").exit_code, 2);
+  EXPECT_EQ(
+      run_command(snakebot_command("show " + kGenomes + "sidewinder.xml --genome 0")).exit_code, 0);
+  EXPECT_EQ(
+      run_command(snakebot_command("show " + kGenomes + "sidewinder.xml --genome -1")).exit_code,
+      2);
 }
 
 // A run's hall of fame: every entry with what it records (stage, rank, fitness, generation,
 // index, scene, seeds), a hall begun late says so, and a malformed file is named with its line.
 TEST(ShowCommand, PrintsWhatAHallOfFameRecordsOfEachGenome) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   (std::string("snakebot_show_hall_test_") + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  const snakebot::Genome g = snakebot::read_genome_file(kGenomes + "stage1-sidewinder.xml");
-  const snakebot::Genome h = snakebot::read_genome_file(kGenomes + "sidewinder.xml");
-  snakebot::HallOfFame hall;
+  const std::string dir = scratch_dir("show_hall");
+  const Genome g = read_genome_file(kGenomes + "stage1-sidewinder.xml");
+  const Genome h = read_genome_file(kGenomes + "sidewinder.xml");
+  HallOfFame hall;
   hall.size = 4;
-  hall.add_generation(snakebot::Stage::Locomotion, 2, {g, h}, {200.5, 246.25},
-                      {{snakebot::SceneKind::Plain, snakebot::Terrain::Smooth, 1}, {11}});
-  hall.add_generation(snakebot::Stage::Sensing, 5, {g}, {61.5},
-                      {{snakebot::SceneKind::Corridor, snakebot::Terrain::Rough, 9}, {3, 4}});
-  hall.begins = snakebot::GenerationPlace{snakebot::Stage::Locomotion, 2};
-  const std::string path = (dir / "hall_of_fame.xml").string();
-  std::ofstream(path) << snakebot::hall_of_fame_to_xml(hall);
-  const CommandResult r = run_snakebot("show " + path);
+  hall.add_generation(Stage::Locomotion, 2, {g, h}, {200.5, 246.25},
+                      {{SceneKind::Plain, Terrain::Smooth, 1}, {11}});
+  hall.add_generation(Stage::Sensing, 5, {g}, {61.5},
+                      {{SceneKind::Corridor, Terrain::Rough, 9}, {3, 4}});
+  hall.begins = GenerationPlace{Stage::Locomotion, 2};
+  const std::string path = dir + "/hall_of_fame.xml";
+  std::ofstream(path) << hall_of_fame_to_xml(hall);
+  const CommandResult r = run_command(snakebot_command("show " + path));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr(path + ": the hall of fame begins at stage 1 generation 2"));
   EXPECT_THAT(r.output, HasSubstr("genome 0 (0..2) in " + path +
@@ -133,32 +115,32 @@ TEST(ShowCommand, PrintsWhatAHallOfFameRecordsOfEachGenome) {
                                   "on the plain, trial seed 11\n"));
   EXPECT_THAT(r.output, HasSubstr("genome 2 (0..2) in " + path + ": stage 1 rank 1 (0..1)"));
   EXPECT_THAT(r.output, HasSubstr("0.3 * cos(time - segment_id * 0.6)"));
-  const CommandResult one = run_snakebot("show " + path + " --genome 2");
+  const CommandResult one = run_command(snakebot_command("show " + path + " --genome 2"));
   ASSERT_EQ(one.exit_code, 0) << one.output;
   EXPECT_EQ(one.output.find("genome 0 (0..2)"), std::string::npos) << one.output;
   EXPECT_THAT(one.output, HasSubstr("genome 2 (0..2)"));
-  const CommandResult out = run_snakebot("show " + path + " --genome 3");
+  const CommandResult out = run_command(snakebot_command("show " + path + " --genome 3"));
   EXPECT_EQ(out.exit_code, 2) << out.output;
   EXPECT_THAT(out.output, HasSubstr("--genome 3: " + path + " holds 3 genomes, 0..2"));
   // A malformed entry: the file and the entry's line.
-  std::string text = snakebot::hall_of_fame_to_xml(hall);
+  std::string text = hall_of_fame_to_xml(hall);
   text.replace(text.find("trial_seeds=\"11\""), 16, "trial_seeds=\"x\"");
   std::ofstream(path, std::ios::trunc) << text;
   const std::size_t line =
       1 + static_cast<std::size_t>(std::count(
               text.begin(),
               text.begin() + static_cast<std::ptrdiff_t>(text.find("trial_seeds=\"x\"")), '\n'));
-  const CommandResult bad = run_snakebot("show " + path);
+  const CommandResult bad = run_command(snakebot_command("show " + path));
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
   EXPECT_THAT(bad.output, HasSubstr(path + ":" + std::to_string(line) +
                                     ": <entry> attribute trial_seeds=\"x\" is not a list"));
   // Cut short: malformed XML, with its line.
   std::ofstream(path, std::ios::trunc) << text.substr(0, text.size() / 2);
-  const CommandResult cut = run_snakebot("show " + path);
+  const CommandResult cut = run_command(snakebot_command("show " + path));
   EXPECT_EQ(cut.exit_code, 2) << cut.output;
   EXPECT_THAT(cut.output, HasSubstr(path + ":"));
   EXPECT_THAT(cut.output, HasSubstr("malformed XML"));
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
+}  // namespace testing
