@@ -1,0 +1,370 @@
+#include "report/report_markdown.hpp"
+
+#include <cstdio>
+
+#include "report/best_genomes.hpp"
+#include "report/figure6.hpp"
+#include "report/gnuplot.hpp"
+
+namespace snakebot::report {
+
+namespace {
+
+// "Vector: [fig5.pdf](fig5.pdf)."
+std::string vector_link(const FigureResult& f) {
+  const std::string name = f.vector.filename().string();
+  return "Vector: [" + name + "](" + name + ").";
+}
+
+std::string effort_text(const ApproachStatistics& s) {
+  if (!s.population) return "n/a (" + s.population_source + ")";
+  if (!s.effort.effort) return "∞ (no success)";
+  return fmt("%.0f", *s.effort.effort) + " (i = " + std::to_string(s.effort.best_generation) +
+         ", R = " + std::to_string(s.effort.runs_needed) + ")";
+}
+
+const char* method_name(MannWhitneyMethod m) {
+  return m == MannWhitneyMethod::Exact ? "exact" : "normal approx.";
+}
+
+// The paper's Table 2, for comparison.
+struct PaperColumn {
+  const char* approach;
+  const char* average;
+  const char* median;
+  const char* std_dev;
+  const char* above;
+};
+constexpr PaperColumn kPaper[] = {{"canonical", "43", "37", "23.5", "1 (2.6%)"},
+                                  {"seeding", "69.3", "67", "27.2", "3 (7.9%)"},
+                                  {"gt", "91.2", "91", "19.4", "8 (21%)"}};
+
+const PaperColumn* paper_column(const std::string& approach) {
+  for (const auto& c : kPaper)
+    if (approach == c.approach) return &c;
+  return nullptr;
+}
+
+// A row of Table 2: its label, then the cell of every approach.
+template <typename Cell>
+std::string table_row(const std::vector<ApproachStatistics>& rows, const std::string& label,
+                      Cell cell) {
+  std::string s = "| ";
+  s += label;
+  s += " |";
+  for (const auto& r : rows) {
+    s += ' ';
+    s += cell(r);
+    s += " |";
+  }
+  s += '\n';
+  return s;
+}
+
+// The rows of the robust value; "" if no approach has one.
+std::string robust_rows(const std::vector<ApproachStatistics>& rows) {
+  bool robust = false;
+  for (const auto& r : rows)
+    robust = robust || r.robust.n > 0;
+  if (!robust) return "";
+  auto if_robust = [](const ApproachStatistics& r, const std::string& text) {
+    return r.robust.n == 0 ? std::string("—") : text;
+  };
+  std::string s;
+  s += table_row(
+      rows, "Robust value: runs re-run (K unseen trials each)", [&](const ApproachStatistics& r) {
+        return if_robust(
+            r, std::to_string(r.robust.n) + " (K = " + std::to_string(r.robust_trials) + ")");
+      });
+  s += table_row(rows, "Robust value: average ± std. dev.", [&](const ApproachStatistics& r) {
+    return if_robust(r, fmt("%.1f", r.robust.mean) + " ± " + fmt("%.1f", r.robust.std_dev));
+  });
+  s += table_row(rows, "Robust value: median", [&](const ApproachStatistics& r) {
+    return if_robust(r, fmt("%.1f", r.robust.median));
+  });
+  return s;
+}
+
+// The paper's values for its three approaches, in italics; "" if no approach is one of them.
+std::string paper_rows(const std::vector<ApproachStatistics>& rows) {
+  bool paper = false;
+  for (const auto& r : rows)
+    paper = paper || paper_column(r.approach) != nullptr;
+  if (!paper) return "";
+  auto paper_cell = [](const ApproachStatistics& r, auto field) {
+    const PaperColumn* c = paper_column(r.approach);
+    return c ? std::string(field(*c)) : std::string("—");
+  };
+  std::string s;
+  s += table_row(rows, "*Paper: average*", [&](const auto& r) {
+    return paper_cell(r, [](const PaperColumn& c) { return c.average; });
+  });
+  s += table_row(rows, "*Paper: median*", [&](const auto& r) {
+    return paper_cell(r, [](const PaperColumn& c) { return c.median; });
+  });
+  s += table_row(rows, "*Paper: std. dev.*", [&](const auto& r) {
+    return paper_cell(r, [](const PaperColumn& c) { return c.std_dev; });
+  });
+  s += table_row(rows, "*Paper: runs > 100*", [&](const auto& r) {
+    return paper_cell(r, [](const PaperColumn& c) { return c.above; });
+  });
+  return s;
+}
+
+}  // namespace
+
+std::string table2_markdown(const std::vector<ApproachStatistics>& rows, const ReportOptions& o) {
+  std::string head = "| Statistic |";
+  std::string rule = "|---|";
+  for (const auto& r : rows) {
+    head += " " + r.approach + " |";
+    rule += "---:|";
+  }
+  const auto line = [&](const std::string& label, auto cell) {
+    return table_row(rows, label, cell);
+  };
+
+  auto if_any = [](const ApproachStatistics& r, const std::string& text) {
+    return r.finished_runs == 0 ? std::string("—") : text;
+  };
+  const std::string threshold = fmt("%g", o.success_threshold);
+  std::string s = head + "\n" + rule + "\n";
+  bool designed = false;
+  for (const auto& r : rows)
+    designed = designed || r.design_runs.has_value();
+  // Against the design when there is one (an arm outside it: against its run folders).
+  s += line(designed ? "Finished runs (of the design's)" : "Finished runs (of run folders)",
+            [&](const ApproachStatistics& r) {
+              return std::to_string(r.finished_runs) + " (of " +
+                     std::to_string(r.design_runs.value_or(r.total_runs)) +
+                     (r.design_runs || !designed ? "" : " run folders") + ")";
+            });
+  s += line("Average fitness", [&](const ApproachStatistics& r) {
+    return if_any(r, fmt("%.1f", r.best_of_run.mean));
+  });
+  s += line("Median fitness", [&](const ApproachStatistics& r) {
+    return if_any(r, fmt("%.1f", r.best_of_run.median));
+  });
+  s += line("Std. dev. of fitness", [&](const ApproachStatistics& r) {
+    return if_any(r, fmt("%.1f", r.best_of_run.std_dev));
+  });
+  s += line("Runs with fitness > " + threshold, [&](const ApproachStatistics& r) {
+    return if_any(r, std::to_string(r.successes) + " (" + fmt("%.1f", r.success_percent) + "%)");
+  });
+  s += line("Computational effort E (z = " + fmt("%g", 100.0 * o.effort_z) + "%)",
+            [&](const ApproachStatistics& r) { return if_any(r, effort_text(r)); });
+  s += line("Population M", [](const ApproachStatistics& r) {
+    return r.population ? std::to_string(*r.population) : std::string("?");
+  });
+  s += robust_rows(rows);
+  s += paper_rows(rows);
+  return s;
+}
+
+std::string pairwise_markdown(const std::vector<PairTest>& tests) {
+  if (tests.empty()) return "No pair of approaches with finished runs.\n";
+  std::string s;
+  char buf[512];
+  for (std::size_t i = 0; i < tests.size(); ++i) {
+    const PairTest& t = tests[i];
+    // One table per metric, best-of-run first.
+    if (i == 0 || tests[i - 1].metric != t.metric) {
+      s += std::string(i == 0 ? "" : "\n") +
+           (t.metric == PairMetric::Robust
+                ? "On the robust value (each run's mean over its K unseen trials):\n\n"
+                : "On best-of-run fitness (the paper's metric):\n\n");
+      s += "| A | B | n A | n B | U A | U B | z | p (two-sided) | method |\n"
+           "|---|---|---:|---:|---:|---:|---:|---:|---|\n";
+    }
+    std::snprintf(buf, sizeof buf, "| %s | %s | %d | %d | %.1f | %.1f | %s | %.4g | %s%s |\n",
+                  t.a.c_str(), t.b.c_str(), t.n_a, t.n_b, t.test.u_x, t.test.u_y,
+                  t.test.method == MannWhitneyMethod::Exact ? "—" : fmt("%.3f", t.test.z).c_str(),
+                  t.test.p_value, method_name(t.test.method), t.test.ties ? ", ties" : "");
+    s += buf;
+  }
+  return s;
+}
+
+std::string report_heading(const ExperimentFolder& ex) {
+  std::string md = "# Experiment report\n\n";
+  md += "Experiment folder: `" + ex.dir.string() + "`. Written by `snakebot report`.\n\n";
+  return md;
+}
+
+std::string table2_section(const std::vector<ApproachStatistics>& stats,
+                           const ReportOptions& options, bool re_evaluated,
+                           const std::string& robustness_note) {
+  const std::string threshold = fmt("%g", options.success_threshold);
+  std::string md = "## Table 2: best-of-run fitness\n\n";
+  md += table2_markdown(stats, options);
+  md +=
+      "\nCSV: [table2.csv](table2.csv), every run: [runs.csv](runs.csv), the effort curves "
+      "P(M, i) and I(M, i, z): [effort.csv](effort.csv).\n\n";
+  md +=
+      "Best-of-run fitness is summary.json's `best_fitness` of each finished run. Std. dev. is "
+      "the sample standard deviation (divisor n − 1). A run counts as successful when its "
+      "best-of-run fitness exceeds " +
+      threshold + ".\n\n";
+  if (re_evaluated)
+    md +=
+        "Robust value: under chaotic physics a best-of-run fitness is partly luck (one lucky "
+        "trial seed can keep a genome on top), so each finished run's best genome is also re-run "
+        "on K unseen trials and its mean fitness over them is the run's robust value; the rows "
+        "give its average ± sample std. dev. and median over the runs. " +
+        robustness_note +
+        " Per approach and trial: section \"Robustness on unseen "
+        "maps\".\n\n";
+  else
+    md +=
+        "No robust value in this report (`snakebot report --robustness K`, K ≥ 10, re-runs every "
+        "best genome on K unseen trials).\n\n";
+  md +=
+      "Computational effort (Koza 1992): a run's success generation i is the first corridor-stage "
+      "generation whose best fitness exceeds " +
+      threshold +
+      ", counted over both stages (stage-1 generations of that run + the stage-2 generation, both "
+      "from 0), so the two-stage approaches pay for their stage 1. P(M, i) is the share of "
+      "finished runs that succeeded by generation i, I(M, i, z) = M · (i + 1) · ceil(ln(1 − z) / "
+      "ln(1 − P(M, i))) the individuals to process for success with probability z, and E = "
+      "min_i I(M, i, z), reached at i with R runs. M is the population size, the same in both "
+      "stages (as in the paper: 200).\n\n";
+  return md;
+}
+
+std::string mann_whitney_section(const std::vector<PairTest>& tests) {
+  std::string md = "## Mann–Whitney U tests (two-sided)\n\n";
+  md += pairwise_markdown(tests);
+  md +=
+      "\nCSV: [mann_whitney.csv](mann_whitney.csv). U A counts the pairs (a, b) with a > b (ties "
+      "½). Without ties and with both samples of at most " +
+      std::to_string(kMannWhitneyExactLimit) +
+      " runs, p is exact: twice the smaller tail of U's exact null distribution (capped at 1). "
+      "Otherwise p comes from the normal approximation with the tie-corrected variance "
+      "n_A n_B / 12 · ((N + 1) − Σ(t³ − t) / (N (N − 1))) and a continuity correction of ½.\n\n";
+  return md;
+}
+
+std::string figure5_section(const FigureResult& figure5, const ReportOptions& options) {
+  const std::string threshold = fmt("%g", options.success_threshold);
+  std::string md = "## Figure 5: fitness convergence\n\n";
+  if (figure5.rendered)
+    md += "![Figure 5](fig5.png)\n\n" + vector_link(figure5) + "\n\n";
+  else
+    md += "Figure 5 was not rendered: " + figure5.message + "\n\n";
+  md +=
+      "Panels in the paper's order: canonical GP's corridor, stage 1 (sensorless, on the plain) "
+      "of the two-stage approaches, then their corridor stages (other arms after), their colours "
+      "as in the legend; with an odd number of panels the legend takes the last cell. Against " +
+      std::string(options.figure5_x == Figure5X::Evaluations
+                      ? "the cumulative evaluations (genome × trial fitness values; over both "
+                        "stages, so a corridor stage after a stage 1 starts where it ended)"
+                      : "the generation, from 0 within each stage") +
+      ". Thick: the median over finished runs of the **best fitness so far** (the running maximum "
+      "of each generation's best), in its interquartile band; dashed: the median **best of "
+      "generation**; a run that stopped early at the target keeps its last values. Thin and "
+      "light: every run's best so far (dashed: unfinished runs, outside the medians); triangles: "
+      "where a run's corridor got its rough terrain; dashed line: fitness " +
+      threshold +
+      ". The corridor panels end at fitness 120, the exit, where a corridor trial ends (an open "
+      "exit's higher values are drawn at 120, and the panel says how many runs have them); stage "
+      "1, "
+      "on the plain, goes up to 120 or its highest upper quartile, runs above drawn at the top. "
+      "Data: `fig5_stage<S>_<approach>.dat` (x, the quartiles of best so far, the median best of "
+      "generation, the runs counted, then one column per run), "
+      "`fig5_stage<S>_<approach>_rough.dat` "
+      "(x, best so far, column of the run), script `fig5.gp`.\n\n";
+  return md;
+}
+
+std::string best_genomes_section(const ExperimentFolder& ex, const std::vector<BestOfRun>& genomes,
+                                 const ReportOptions& options) {
+  return "## Best genomes\n\n" + best_genomes_markdown(ex, genomes, options);
+}
+
+std::string figure6_section(const ReportExtras& extras) {
+  std::string md = "## Figure 6: trajectory of a best-of-run bot\n\n";
+  if (extras.figure6.empty()) {
+    md +=
+        "Not in this report (`--no-figure6` was given, or no finished run has a readable "
+        "best.xml).\n\n";
+  } else {
+    if (extras.figure6_stacked && extras.figure6_stacked->rendered)
+      md += "![Figure 6](fig6.png)\n\n" + vector_link(*extras.figure6_stacked) + "\n\n";
+    else if (extras.figure6_stacked)
+      md += "`fig6.gp` not rendered: " + extras.figure6_stacked->message + "\n\n";
+    md += extras.figure6_note +
+          " Seen from above, one x range for all panels, the corridor's to 0.3 m past its exit "
+          "(a metre as long across as along): the centre of mass (thick, black) and the central "
+          "segment (segment 7, thin) over the walls (grey), the two groups of tall boxes (blue) "
+          "and the rough terrain's small boxes (brown), the replay page's colours; dashed green "
+          "where fitness reaches 100, red at the exit (120); a circle at the start, a square at "
+          "the end, a dot every " +
+          fmt("%g", time_mark_interval(16.0)) +
+          " s on the centre of mass's path labelled with its time in seconds (one label for a "
+          "span where the bot lingers, \"4–12\"). A bot that leaves the corridor by an open exit "
+          "is cut at the edge, a triangle where it leaves; its title says when and where it "
+          "ended. Data: "
+          "`fig6_<approach>.dat` (time, centre of mass x y, segment 7 x y; metres), "
+          "`fig6_<approach>_map.dat`. The trials, with their seeds:\n\n";
+  }
+  for (const Figure6Panel& p : extras.figure6) {
+    const FigureResult& f = p.figure;
+    md += "- " + p.caption + " ";
+    if (f.rendered)
+      md += "Alone: [" + f.png.filename().string() + "](" + f.png.filename().string() + "), [" +
+            f.vector.filename().string() + "](" + f.vector.filename().string() + ").";
+    else
+      md += std::string("`") + f.script.filename().string() + "` not rendered: " + f.message;
+    for (const ReplayLink& r : extras.replays)
+      if (r.approach == p.approach) md += " In 3D: [" + r.file + "](" + r.file + ").";
+    md += "\n";
+  }
+  if (!extras.figure6.empty()) md += "\n";
+  return md;
+}
+
+std::string replays_section(const std::vector<ReplayLink>& replays) {
+  std::string md = "## Replays: the best bots in 3D\n\n";
+  if (replays.empty()) {
+    md +=
+        "Not in this report (`--no-replay` was given, or no finished run has a readable "
+        "best.xml).\n\n";
+  } else {
+    md +=
+        "One page per approach, its best finished run's best genome re-run in the trial that "
+        "scored it, as `snakebot replay --run` writes it: a self-contained HTML file (three.js "
+        "inside), to open offline in any browser with WebGL; space plays and pauses, the mouse "
+        "turns and zooms, `h` lists the keys.\n\n";
+    for (const ReplayLink& r : replays)
+      md += "- [" + r.file + "](" + r.file + "): " + r.text + ".\n";
+    md += "\n";
+  }
+  return md;
+}
+
+std::string robustness_section(const ReportExtras& extras, double threshold) {
+  std::string md = "## Robustness on unseen maps\n\n";
+  if (extras.robustness) {
+    md += robustness_markdown(*extras.robustness, threshold);
+    md +=
+        "\nCSV: [robustness.csv](robustness.csv), every trial: "
+        "[robustness_trials.csv](robustness_trials.csv). " +
+        extras.robustness_note + "\n\n";
+  } else {
+    md +=
+        "Not in this report (`snakebot report --robustness N`, or no finished run with a "
+        "readable best.xml).\n\n";
+  }
+  return md;
+}
+
+std::string simulation_problems_markdown(const std::vector<std::string>& problems) {
+  if (problems.empty()) return "";
+  std::string md = "Left out of the Eq. 1 check, Figure 6 and robustness:\n\n";
+  for (const std::string& p : problems)
+    md += "- " + p + "\n";
+  md += "\n";
+  return md;
+}
+
+}  // namespace snakebot::report

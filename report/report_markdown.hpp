@@ -1,0 +1,46 @@
+// The experiment report's page, report.md: its tables as Markdown and each of its sections, with
+// the text that says what a table or figure shows and how its values are computed.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "common/run_folder.hpp"
+#include "report/experiment_statistics.hpp"
+#include "report/gnuplot.hpp"
+#include "report/report_extras.hpp"
+#include "report/report_options.hpp"
+#include "report/robustness.hpp"
+
+namespace snakebot::report {
+
+// Table 2 as Markdown: a column per approach, the paper's values below where it has them.
+std::string table2_markdown(const std::vector<ApproachStatistics>& rows, const ReportOptions& o);
+// The Mann–Whitney tests as Markdown: a table per metric, best-of-run first.
+std::string pairwise_markdown(const std::vector<PairTest>& tests);
+
+// The sections of report.md in their order, each from its "#" or "##" heading on.
+// The title and the experiment folder.
+std::string report_heading(const ExperimentFolder& ex);
+// Table 2, its CSV files and how its values are computed; `re_evaluated`: whether the report's
+// re-evaluation gave robust values (then `robustness_note` says how they were computed).
+std::string table2_section(const std::vector<ApproachStatistics>& stats,
+                           const ReportOptions& options, bool re_evaluated,
+                           const std::string& robustness_note);
+// The Mann–Whitney tests and how p is computed.
+std::string mann_whitney_section(const std::vector<PairTest>& tests);
+// Figure 5 (or why it was not rendered) and what it shows.
+std::string figure5_section(const FigureResult& figure5, const ReportOptions& options);
+// The best genomes and the Eq. 1 check (best_genomes_markdown()).
+std::string best_genomes_section(const ExperimentFolder& ex, const std::vector<BestOfRun>& genomes,
+                                 const ReportOptions& options);
+// Figure 6, stacked and per approach, or why it is not in the report.
+std::string figure6_section(const ReportExtras& extras);
+// A link per replay page, or why there is none.
+std::string replays_section(const std::vector<ReplayLink>& replays);
+// The robustness table on unseen maps, or why it is not in the report.
+std::string robustness_section(const ReportExtras& extras, double threshold);
+// The best genomes the simulation-backed parts could not use, and why; "" if none.
+std::string simulation_problems_markdown(const std::vector<std::string>& problems);
+
+}  // namespace snakebot::report

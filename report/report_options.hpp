@@ -1,0 +1,31 @@
+// What the experiment report is asked for: the success threshold, Koza's effort, the figures'
+// rendering and axis, and the design the runs are counted against.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/figure5.hpp"
+#include "report/gnuplot.hpp"
+
+namespace snakebot::report {
+
+// What the experiment's design asks for (DIR/experiment.toml, read by the command that has the
+// design's reader): the report counts the run folders against it and names the runs missing.
+struct DesignedRuns {
+  std::string source;             // the design file, for the text
+  std::vector<std::string> arms;  // in the design's order
+  int runs_per_arm = 0;
+};
+
+struct ReportOptions {
+  double success_threshold = 100.0;  // fitness a run must exceed to count as successful
+  double effort_z = 0.99;            // wanted probability of success for Koza's effort
+  std::optional<int> population;     // M; overrides population_size of the runs' config.toml
+  Rendering rendering = Rendering::Render;
+  std::optional<DesignedRuns> design;          // none: count against the run folders found
+  Figure5X figure5_x = Figure5X::Generations;  // Figure 5 against generations or evaluations
+};
+
+}  // namespace snakebot::report
