@@ -1,7 +1,7 @@
 // Figure 5, fitness convergence: the best fitness of every run by generation (or evaluations), per
-// approach and stage, with the median and interquartile band over finished runs; and the same
-// picture for one run alone (its best, the population's mean ± sd and median). PNG and PDF (or SVG)
-// through gnuplot.
+// approach and stage, with the median and interquartile band over finished runs. PNG and PDF (or
+// SVG) through gnuplot. Its data: figure5_data.hpp; the same picture for one run alone:
+// run_convergence.hpp.
 #pragma once
 
 #include <filesystem>
@@ -36,13 +36,5 @@ inline constexpr double kCorridorFitnessCap = 120.0;
 FigureResult write_figure5(const ExperimentFolder& ex, const std::filesystem::path& out_dir,
                            Rendering rendering, double threshold = 100.0,
                            Figure5X x = Figure5X::Generations);
-
-// One run's convergence: a panel per stage it has, with the best fitness, the population's mean
-// ± standard deviation and median by generation, where rough terrain switched on, and the line at
-// `threshold`. Writes `stem`.gp, `stem`_stage<S>.dat, `stem`.png and `stem`.pdf into `out_dir`.
-// InputError naming the folder when its stats.csv has no row.
-FigureResult write_run_convergence(const RunFolder& run, const std::filesystem::path& out_dir,
-                                   const std::string& stem, Rendering rendering,
-                                   double threshold = 100.0);
 
 }  // namespace snakebot::report

@@ -6,10 +6,10 @@
 #include "common/errors.hpp"
 #include "common/parse_number.hpp"
 #include "common/run_folder.hpp"
-#include "report/figure5.hpp"
 #include "report/figure6.hpp"
 #include "report/gnuplot.hpp"
 #include "report/replay_page.hpp"
+#include "report/run_convergence.hpp"
 
 namespace snakebot::report {
 

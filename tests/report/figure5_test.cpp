@@ -1,8 +1,8 @@
-// Figure 5 and the convergence of one run: the median and interquartile band of best so far, the
-// median best of generation, faint single runs; corridor panels ending at 120, stage 1's range;
-// the paper's panel order in a grid without an empty cell; against generations (integer ticks)
-// or evaluations; the line at the threshold, where rough terrain switched on, a visible point
-// for a stage of one generation, a legend of what is drawn, PNG and PDF (or SVG).
+// Figure 5: the median and interquartile band of best so far, the median best of generation, faint
+// single runs; corridor panels ending at 120, stage 1's range; the paper's panel order in a grid
+// without an empty cell; against generations (integer ticks) or evaluations; the line at the
+// threshold, where rough terrain switched on, a visible point for a stage of one generation, a
+// legend of what is drawn, PNG and PDF (or SVG).
 #include "report/figure5.hpp"
 #include "support/files.hpp"
 #include "support/run_folder_fixture.hpp"
@@ -392,30 +392,6 @@ TEST_F(Figure5Test, EveryArmHasItsOwnColour) {
     colours.insert(c[0]);
   }
   EXPECT_EQ(colours.size(), 4u);
-}
-
-TEST_F(Figure5Test, ARunsConvergenceHasAPanelPerStage) {
-  const RunFolder run = read_run_folder(run_folder_path(dir_, "gt", 0));
-  const fs::path out = dir_ / "one";
-  write_run_convergence(run, out, "convergence", Rendering::ScriptsOnly, 100.0);
-  EXPECT_EQ(slurp(out / "convergence_stage2.dat"),
-            "# generation best mean median std rough\n0 40 20 13.3333 5 0\n1 50 25 16.6667 5 "
-            "1\n2 55 27.5 18.3333 5 1\n");
-  EXPECT_TRUE(fs::exists(out / "convergence_stage1.dat"));
-  const std::string gp = slurp(out / "convergence.gp");
-  EXPECT_EQ(
-      after_each(gp, "set title '", "'"),
-      (std::vector<std::string>{"(a) stage 1 (sensorless, plain)", "(b) stage 2 (corridor)"}));
-  // Where rough terrain switched on: stage-2 generation 1, fitness 50.
-  EXPECT_NE(gp.find("$rough2 << EOD\n1 50\nEOD\n"), std::string::npos) << gp;
-  for (const char* entry : {"'best'", "'population mean ± sd'", "'population median'",
-                            "'rough terrain switched on'", "'fitness 100'"})
-    EXPECT_NE(gp.find(entry), std::string::npos) << entry;
-
-  RunFolder empty = run;
-  empty.rows.clear();
-  EXPECT_THROW(write_run_convergence(empty, out, "convergence", Rendering::ScriptsOnly, 100.0),
-               InputError);
 }
 
 }  // namespace
