@@ -113,14 +113,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "snakebot: error: %s\n", line.c_str());
     return static_cast<int>(ExitCode::BadInput);
   }
-  // Typed errors are caught once, here, and become a message and an exit code.
+  // Every error is caught once, here, and becomes a message and an exit code (common/errors.hpp).
   try {
     return run ? run() : 0;
-  } catch (const snakebot::InputError& e) {
-    std::fprintf(stderr, "snakebot: error: %s\n", e.what());
-    return static_cast<int>(ExitCode::BadInput);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "snakebot: failure: %s\n", e.what());
-    return static_cast<int>(ExitCode::Failure);
+  } catch (...) {
+    const snakebot::ErrorExit ended = snakebot::error_exit(std::current_exception());
+    std::fprintf(stderr, "%s\n", ended.message.c_str());
+    return static_cast<int>(ended.code);
   }
 }
