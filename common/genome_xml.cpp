@@ -411,10 +411,10 @@ void append_genome(pugi::xml_node parent, const GenomeRecord& record) {
   // the reader, so the writer lets them pass.
   const GenomeRules writable{Sensing::On, TreeLimits{INT_MAX, SIZE_MAX}};
   if (const auto problem = check_genome(record.genome, writable))
-    throw std::invalid_argument("cannot write a genome whose " + *problem);
+    throw InternalError("cannot write a genome whose " + *problem);
   if ((record.fitness && !std::isfinite(*record.fitness)) ||
       (record.recorded_fitness && !std::isfinite(*record.recorded_fitness)))
-    throw std::invalid_argument("cannot write a non-finite fitness");
+    throw InternalError("cannot write a non-finite fitness");
 
   pugi::xml_node g = parent.append_child("genome");
   g.append_attribute("version") = kGenomeFormatVersion;
@@ -444,9 +444,8 @@ std::string genome_to_xml(const Genome& genome) {
 void append_genomes(pugi::xml_node parent, const std::vector<Genome>& genomes,
                     const std::vector<double>* fitness) {
   if (fitness && fitness->size() != genomes.size())
-    throw std::invalid_argument("append_genomes: " + std::to_string(fitness->size()) +
-                                " fitness values for " + std::to_string(genomes.size()) +
-                                " genomes");
+    throw InternalError("append_genomes: " + std::to_string(fitness->size()) +
+                        " fitness values for " + std::to_string(genomes.size()) + " genomes");
   pugi::xml_node pool = parent.append_child("genomes");
   pool.append_attribute("version") = kGenomeFormatVersion;
   for (std::size_t i = 0; i < genomes.size(); ++i) {

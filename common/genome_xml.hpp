@@ -81,7 +81,7 @@ void write_genomes_file(const std::string& path, const std::vector<Genome>& geno
 void write_genome_records_file(const std::string& path, const std::vector<GenomeRecord>& records);
 
 // Embedding in other XML documents (checkpoints): appends <genome version="2"> to `parent`.
-// Throws std::invalid_argument for a genome that XML cannot represent (incomplete tree, unknown
+// InternalError for a genome that XML cannot represent (incomplete tree, unknown
 // symbol, non-finite constant, non-finite fitness).
 void append_genome(pugi::xml_node parent, const Genome& genome);
 void append_genome(pugi::xml_node parent, const GenomeRecord& record);

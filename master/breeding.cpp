@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 #include <string>
 
+#include "common/errors.hpp"
 #include "common/random.hpp"
 #include "master/selection.hpp"
 #include "master/variation.hpp"
@@ -22,10 +22,10 @@ std::vector<double> rankable(const std::vector<double>& fitness) {
 }
 
 void check_sizes(const std::vector<Genome>& pop, const std::vector<double>& fitness) {
-  if (pop.empty()) throw std::invalid_argument("breeding: empty population");
+  if (pop.empty()) throw InternalError("breeding: empty population");
   if (pop.size() != fitness.size())
-    throw std::invalid_argument("breeding: " + std::to_string(pop.size()) + " genomes but " +
-                                std::to_string(fitness.size()) + " fitness values");
+    throw InternalError("breeding: " + std::to_string(pop.size()) + " genomes but " +
+                        std::to_string(fitness.size()) + " fitness values");
 }
 
 Genome breed(const std::vector<Genome>& pop, const std::vector<double>& f, const GpDef& def,

@@ -36,7 +36,7 @@ Genome breed_offspring(const std::vector<Genome>& pop, const std::vector<double>
 
 // The next generation, GpDef::population_size individuals: the GpDef::elitism fittest of `pop`
 // unchanged at slots 0.. (best first), then breed_offspring() for every other slot. Fitness is
-// maximised. Throws std::invalid_argument if `pop` is empty or sizes differ.
+// maximised. InternalError if `pop` is empty or sizes differ.
 std::vector<Genome> next_generation(const std::vector<Genome>& pop,
                                     const std::vector<double>& fitness, const GpDef& def,
                                     Sensing sensing, std::uint64_t run_seed, Stage stage,

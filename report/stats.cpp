@@ -4,7 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
-#include <stdexcept>
+
+#include "common/errors.hpp"
 
 namespace snakebot::report {
 
@@ -47,7 +48,7 @@ std::vector<double> u_distribution(int m, int n) {
 
 MannWhitneyResult mann_whitney_u(std::span<const double> x, std::span<const double> y) {
   if (x.empty() || y.empty())
-    throw std::invalid_argument("mann_whitney_u: both samples need at least one value");
+    throw InternalError("mann_whitney_u: both samples need at least one value");
   const int m = static_cast<int>(x.size());
   const int n = static_cast<int>(y.size());
   const int total = m + n;
@@ -109,9 +110,8 @@ MannWhitneyResult mann_whitney_u(std::span<const double> x, std::span<const doub
 
 EffortResult computational_effort(std::span<const std::optional<int>> success_generation,
                                   int last_generation, int population, double z) {
-  if (population <= 0) throw std::invalid_argument("computational_effort: population must be > 0");
-  if (!(z > 0.0 && z < 1.0))
-    throw std::invalid_argument("computational_effort: z must be in (0, 1)");
+  if (population <= 0) throw InternalError("computational_effort: population must be > 0");
+  if (!(z > 0.0 && z < 1.0)) throw InternalError("computational_effort: z must be in (0, 1)");
   EffortResult e;
   e.runs = static_cast<int>(success_generation.size());
   for (const auto& g : success_generation)

@@ -28,7 +28,8 @@ struct MannWhitneyResult {
 // Samples up to this size (each) without ties get the exact distribution.
 inline constexpr int kMannWhitneyExactLimit = 50;
 
-// Two-sided Mann–Whitney U test of x against y. Both samples need at least one value.
+// Two-sided Mann–Whitney U test of x against y. Both samples need at least one value
+// (InternalError otherwise).
 MannWhitneyResult mann_whitney_u(std::span<const double> x, std::span<const double> y);
 
 // Standard normal upper tail Q(z) = P(Z > z).

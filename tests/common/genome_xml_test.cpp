@@ -264,17 +264,17 @@ TEST(GenomeXml, WriterRefusesWhatItCouldNotReadBack) {
   Genome g = genome_from_xml(kExample, "example");
   Genome adf_in_horizontal = g;
   adf_in_horizontal.horizontal = Tree{{{Symbol::Adf}}};
-  EXPECT_THROW(genome_to_xml(adf_in_horizontal), std::invalid_argument);
+  EXPECT_THROW(genome_to_xml(adf_in_horizontal), InternalError);
   Genome incomplete = g;
   incomplete.vertical = Tree{{{Symbol::Add}, {Symbol::Time}}};
-  EXPECT_THROW(genome_to_xml(incomplete), std::invalid_argument);
+  EXPECT_THROW(genome_to_xml(incomplete), InternalError);
   Genome nan_constant = g;
   nan_constant.horizontal = Tree{{{Symbol::Constant, std::nan("")}}};
-  EXPECT_THROW(genome_to_xml(nan_constant), std::invalid_argument);
+  EXPECT_THROW(genome_to_xml(nan_constant), InternalError);
   const std::vector<double> bad_fitness = {std::numeric_limits<double>::infinity()};
-  EXPECT_THROW(genomes_to_xml({g}, &bad_fitness), std::invalid_argument);
+  EXPECT_THROW(genomes_to_xml({g}, &bad_fitness), InternalError);
   const std::vector<double> too_few = {};
-  EXPECT_THROW(genomes_to_xml({g}, &too_few), std::invalid_argument);
+  EXPECT_THROW(genomes_to_xml({g}, &too_few), InternalError);
 }
 
 // ---- one test per rule: the message names the line and what is wrong ----

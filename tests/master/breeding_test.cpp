@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
+#include "common/errors.hpp"
 #include "master/initialisation.hpp"
 #include "master/primitives.hpp"
 #include "master/seeding.hpp"
@@ -176,9 +176,8 @@ TEST(Breeding, BadArgumentsAreRejected) {
   const auto pop = canonical(def, Sensing::On, 14);
   EXPECT_THROW(
       next_generation(pop, std::vector<double>(3), def, Sensing::On, 1, Stage::Locomotion, 1),
-      std::invalid_argument);
-  EXPECT_THROW(next_generation({}, {}, def, Sensing::On, 1, Stage::Locomotion, 1),
-               std::invalid_argument);
+      InternalError);
+  EXPECT_THROW(next_generation({}, {}, def, Sensing::On, 1, Stage::Locomotion, 1), InternalError);
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 #include <optional>
 #include <vector>
 
+#include "common/errors.hpp"
+
 namespace snakebot::report {
 namespace {
 
@@ -68,7 +70,7 @@ TEST(MannWhitney, ExactIsSymmetricAndIdenticalSamplesGiveOne) {
   EXPECT_NEAR(mann_whitney_u(x, y).p_value, mann_whitney_u(y, x).p_value, 1e-15);
   const std::vector<double> same = {5, 5, 5};
   EXPECT_DOUBLE_EQ(mann_whitney_u(same, same).p_value, 1.0);
-  EXPECT_THROW(mann_whitney_u(same, {}), std::invalid_argument);
+  EXPECT_THROW(mann_whitney_u(same, {}), InternalError);
 }
 
 TEST(MannWhitney, ExactTailAgreesWithTheNormalApproximationForLargerSamples) {
