@@ -11,14 +11,26 @@ namespace snakebot {
 
 namespace {
 
-// The id of a job message, 0 when its envelope is malformed (the master rejects that and names
-// this rank).
-std::uint64_t job_id(const Message& m) {
+// A job's id and the reply it gets.
+struct Answer {
+  std::uint64_t id = 0;
+  std::string reply;
+};
+
+// Opens the envelope of job message `m` and, when `handler` is given, answers its payload. The
+// serve loop's one catch, as no exception may cross a transport call: a failure becomes the reply
+// "error: <what>", and a malformed envelope gets id 0 (the master rejects that and names this
+// rank).
+Answer answer(const Message& m, const RequestHandler* handler) {
+  Answer a;
   try {
-    return open(m.bytes, "job message").id;
-  } catch (const std::exception&) {
-    return 0;
+    Envelope e = open(m.bytes, "job message");
+    a.id = e.id;
+    if (handler != nullptr) a.reply = (*handler)(e.payload);
+  } catch (const std::exception& ex) {
+    a.reply = std::string("error: ") + ex.what();
   }
+  return a;
 }
 
 }  // namespace
@@ -38,7 +50,7 @@ ServeOutcome serve_jobs(Transport& transport, const RequestHandler& handler) {
       if (m->tag == static_cast<int>(MessageTag::Cancel)) {
         for (const Message& j : jobs)
           if (!transport.send(0, static_cast<int>(MessageTag::Skipped),
-                              seal(job_id(j), "", process_usage())))
+                              seal(answer(j, nullptr).id, "", process_usage())))
             return ServeOutcome::LostMaster;
         jobs.clear();
       } else if (m->tag == static_cast<int>(MessageTag::Job)) {
@@ -48,18 +60,9 @@ ServeOutcome serve_jobs(Transport& transport, const RequestHandler& handler) {
     if (jobs.empty()) continue;
     const Message m = std::move(jobs.front());
     jobs.pop_front();
-    std::string reply;
-    std::uint64_t id = 0;
-    try {
-      Envelope e = open(m.bytes, "job message");
-      id = e.id;
-      reply = handler(e.payload);
-    } catch (const std::exception& ex) {
-      // A malformed envelope cannot be answered by id 0 meaningfully; the master rejects it
-      // and names this rank.
-      reply = std::string("error: ") + ex.what();
-    }
-    if (!transport.send(0, static_cast<int>(MessageTag::Reply), seal(id, reply, process_usage())))
+    const Answer a = answer(m, &handler);
+    if (!transport.send(0, static_cast<int>(MessageTag::Reply),
+                        seal(a.id, a.reply, process_usage())))
       return ServeOutcome::LostMaster;
   }
 }

@@ -10,8 +10,9 @@
 
 namespace snakebot {
 
-// The handler turns a request into its reply and must not throw: it reports failures inside
-// the reply, so that no exception crosses a transport call and the worker goes on.
+// The handler turns a request into its reply and reports the request's failures inside it. What
+// it throws all the same (a bug) becomes the reply "error: <what>": no exception crosses a
+// transport call, and the worker goes on.
 using RequestHandler = std::function<std::string(std::string_view request)>;
 
 enum class ServeOutcome { Stopped, LostMaster };

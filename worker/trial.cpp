@@ -7,6 +7,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "common/random.hpp"
 #include "worker/body.hpp"
@@ -21,6 +22,14 @@ unsigned long ode_seed_of(std::uint64_t trial_seed) {
   // ODE's generator keeps 32 bits of the seed.
   return static_cast<unsigned long>(derive_seed(trial_seed, 0, 0, 0, StreamPurpose::TrialSeeds) &
                                     0xffffffffULL);
+}
+
+TrialResult trial_error(std::string message) {
+  TrialResult failed;
+  failed.status = TrialStatus::Error;
+  failed.fitness = 0;
+  failed.message = std::move(message);
+  return failed;
 }
 
 namespace {
@@ -92,20 +101,14 @@ TrialRunner::TrialRunner(const SimDef& def, StaticPass pass) : def_(def), pass_(
 
 TrialResult TrialRunner::run(const Genome& genome, const TrialSpec& spec, TrajectoryRecorder* rec) {
   // A genome that cannot be evaluated is reported, not thrown: the worker must keep serving.
-  if (!genome.horizontal.well_formed() || !genome.vertical.well_formed()) {
-    TrialResult r;
-    r.status = TrialStatus::Error;
-    r.message = genome.horizontal.well_formed() ? "the vertical tree is malformed"
-                                                : "the horizontal tree is malformed";
-    return r;
-  }
+  if (!genome.horizontal.well_formed() || !genome.vertical.well_formed())
+    return trial_error(genome.horizontal.well_formed() ? "the vertical tree is malformed"
+                                                       : "the horizontal tree is malformed");
+  // The one catch of a trial: whatever stops the simulation becomes the trial's result.
   try {
     return simulate(&genome, spec, rec);
   } catch (const std::exception& e) {
-    TrialResult r;
-    r.status = TrialStatus::Error;
-    r.message = e.what();
-    return r;
+    return trial_error(e.what());
   }
 }
 

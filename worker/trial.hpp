@@ -9,6 +9,8 @@
 // the process: run one trial at a time per process (no threads).
 #pragma once
 
+#include <string>
+
 #include "common/genome.hpp"
 #include "common/sim_def.hpp"
 #include "common/trial_types.hpp"
@@ -41,6 +43,9 @@ class TrialRunner {
   SimDef def_;
   StaticPass pass_;
 };
+
+// The result of a trial that could not be run: status Error, fitness 0, the reason `message`.
+TrialResult trial_error(std::string message);
 
 // The value given to dRandSetSeed for a trial seed.
 unsigned long ode_seed_of(std::uint64_t trial_seed);

@@ -1,20 +1,11 @@
 #include "worker/trial_service.hpp"
 
+#include "common/errors.hpp"
 #include "common/genome_xml.hpp"
 #include "common/protocol.hpp"
 #include "common/stop_signal.hpp"
 
 namespace snakebot {
-
-namespace {
-TrialResult error_result(std::string message) {
-  TrialResult failed;
-  failed.status = TrialStatus::Error;
-  failed.fitness = 0;
-  failed.message = std::move(message);
-  return failed;
-}
-}  // namespace
 
 TrialBatch InProcessEvaluator::evaluate(const std::vector<TrialJob>& jobs) {
   TrialBatch batch;
@@ -26,27 +17,25 @@ TrialBatch InProcessEvaluator::evaluate(const std::vector<TrialJob>& jobs) {
       return batch;
     }
     // What a worker does with the job's XML, without the round trip (which is exact).
-    if (const auto violation = check_genome(*job.genome, rules_)) {
-      batch.results.push_back(error_result("trial genome: " + *violation));
-      continue;
-    }
-    try {
+    // TrialRunner::run never throws: a failing trial is its result.
+    if (const auto violation = check_genome(*job.genome, rules_))
+      batch.results.push_back(trial_error("trial genome: " + *violation));
+    else
       batch.results.push_back(runner_.run(*job.genome, job.trial));
-    } catch (const std::exception& e) {
-      batch.results.push_back(error_result(e.what()));
-    }
   }
   return batch;
 }
 
 std::string handle_trial_request(std::string_view request, TrialRunner& runner,
                                  const GenomeRules& rules) {
+  // A bad request or genome is the trial's result (TrialRunner::run catches its own failures);
+  // anything else is a bug, which serve_jobs answers as an error reply.
   try {
     const TrialRequest r = decode_request(request, "trial request");
     const Genome g = genome_from_xml(r.genome_xml, "trial request genome", rules);
     return encode_result(runner.run(g, r.spec));
-  } catch (const std::exception& e) {
-    return encode_result(error_result(e.what()));
+  } catch (const InputError& e) {
+    return encode_result(trial_error(e.what()));
   }
 }
 

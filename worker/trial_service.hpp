@@ -31,7 +31,7 @@ class InProcessEvaluator final : public BatchEvaluator {
 };
 
 // Decodes a request, reads and checks its genome with `rules`, runs the trial, encodes the
-// result.
+// result. A bad request or genome (InputError) is encoded as a result with status Error.
 std::string handle_trial_request(std::string_view request, TrialRunner& runner,
                                  const GenomeRules& rules);
 

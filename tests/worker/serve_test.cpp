@@ -9,6 +9,7 @@
 #include <string>
 
 #include "common/envelope.hpp"
+#include "common/errors.hpp"
 #include "support/memory_transport.hpp"
 
 namespace snakebot {
@@ -46,6 +47,28 @@ TEST(ServeJobs, AnswersEachJobWithItsIdUntilStop) {
   const Envelope bad = reply_at(master);
   EXPECT_EQ(bad.id, 0u);
   EXPECT_NE(bad.payload.find("error: job message: malformed message"), std::string::npos);
+  master.send(1, static_cast<int>(MessageTag::Stop), "");
+  EXPECT_EQ(worker.get(), ServeOutcome::Stopped);
+}
+
+// A handler that throws (a bug) is answered with the reason under the job's id: no exception
+// leaves the loop, and the worker goes on.
+TEST(ServeJobs, AHandlerThatThrowsIsAnsweredWithTheReasonAndTheWorkerGoesOn) {
+  MemoryNetwork net(2);
+  const RequestHandler broken = [](std::string_view r) -> std::string {
+    if (r == "bad") throw InternalError("broken invariant");
+    return echo(r);
+  };
+  auto worker = std::async(std::launch::async, [&] { return serve_jobs(net.endpoint(1), broken); });
+  Transport& master = net.endpoint(0);
+  master.send(1, static_cast<int>(MessageTag::Job), seal(7, "bad"));
+  master.send(1, static_cast<int>(MessageTag::Job), seal(8, "good"));
+  const Envelope bad = reply_at(master);
+  EXPECT_EQ(bad.id, 7u);
+  EXPECT_EQ(bad.payload, "error: broken invariant");
+  const Envelope good = reply_at(master);
+  EXPECT_EQ(good.id, 8u);
+  EXPECT_EQ(good.payload, "re:good");
   master.send(1, static_cast<int>(MessageTag::Stop), "");
   EXPECT_EQ(worker.get(), ServeOutcome::Stopped);
 }
