@@ -71,6 +71,8 @@ class Dispatcher {
   std::vector<RankUsage> worker_usage() const;
 
  private:
+  class Batch;  // one run()
+
   Transport& transport_;
   DispatchOptions options_;
   DispatchClock clock_;
