@@ -19,7 +19,6 @@
 #include "common/errors.hpp"
 #include "common/fitness_aggregate.hpp"
 #include "common/genome_xml.hpp"
-#include "common/run_folder.hpp"
 #include "common/sample_summary.hpp"
 #include "common/sim_def.hpp"
 #include "common/trial_types.hpp"

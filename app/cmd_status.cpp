@@ -11,8 +11,10 @@
 
 #include "app/commands.hpp"
 #include "common/errors.hpp"
+#include "common/experiment_folder.hpp"
 #include "common/genome_xml.hpp"
 #include "common/run_folder.hpp"
+#include "common/run_summary.hpp"
 
 namespace snakebot::app {
 

@@ -2,8 +2,10 @@
 
 #include <filesystem>
 
+#include "common/best_files.hpp"
 #include "common/config_reader.hpp"
 #include "common/errors.hpp"
+#include "common/experiment_folder.hpp"
 #include "common/parse_number.hpp"
 #include "common/run_folder.hpp"
 #include "common/text_file.hpp"

@@ -4,6 +4,7 @@
 
 #include "app/cli_checks.hpp"
 #include "common/config_reader.hpp"
+#include "common/effective_config.hpp"
 #include "common/errors.hpp"
 #include "common/fitness_aggregate.hpp"
 #include "common/parse_number.hpp"

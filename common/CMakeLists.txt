@@ -7,7 +7,7 @@ add_library(snakebot_common STATIC ${SNAKEBOT_COMMON_SOURCES})
 target_include_directories(snakebot_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(snakebot_common PUBLIC Eigen3::Eigen pugixml::pugixml spdlog::spdlog
   tomlplusplus::tomlplusplus)
-# JSON only in common/run_folder.cpp: its header does not expose it.
+# JSON only in common/run_summary.cpp: its header does not expose it.
 target_link_libraries(snakebot_common PRIVATE nlohmann_json::nlohmann_json)
 snakebot_target_options(snakebot_common)
 

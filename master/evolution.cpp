@@ -6,12 +6,17 @@
 #include <chrono>
 #include <filesystem>
 
+#include "common/best_files.hpp"
+#include "common/effective_config.hpp"
 #include "common/errors.hpp"
 #include "common/genome_xml.hpp"
 #include "common/parse_number.hpp"
 #include "common/process_usage.hpp"
 #include "common/run_folder.hpp"
+#include "common/run_lock.hpp"
+#include "common/run_summary.hpp"
 #include "common/sample_summary.hpp"
+#include "common/stats_csv.hpp"
 #include "common/stop_signal.hpp"
 #include "common/text_file.hpp"
 #include "master/breeding.hpp"

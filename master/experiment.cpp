@@ -8,6 +8,7 @@
 
 #include "common/config_reader.hpp"
 #include "common/errors.hpp"
+#include "common/experiment_folder.hpp"
 #include "common/random.hpp"
 #include "common/run_folder.hpp"
 #include "common/suggest.hpp"

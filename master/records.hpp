@@ -14,8 +14,9 @@
 
 #include "common/batch_evaluator.hpp"
 #include "common/checkpoint.hpp"
-#include "common/run_folder.hpp"
+#include "common/run_summary.hpp"
 #include "common/sample_summary.hpp"
+#include "common/stats_csv.hpp"
 #include "master/run_config.hpp"
 
 namespace snakebot {

@@ -7,12 +7,13 @@
 #include <set>
 
 #include "common/config_reader.hpp"
+#include "common/effective_config.hpp"
 #include "common/errors.hpp"
 #include "common/genome_key.hpp"
 #include "common/genome_rules.hpp"
 #include "common/genome_xml.hpp"
 #include "common/parse_number.hpp"
-#include "common/run_folder.hpp"
+#include "common/stats_csv.hpp"
 #include "common/text_file.hpp"
 #include "master/stage_policy.hpp"
 

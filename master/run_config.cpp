@@ -6,10 +6,10 @@
 #include <sstream>
 
 #include "common/config_reader.hpp"
+#include "common/effective_config.hpp"
 #include "common/errors.hpp"
 #include "common/hall_of_fame.hpp"
 #include "common/parse_number.hpp"
-#include "common/run_folder.hpp"
 #include "common/text_file.hpp"
 
 namespace snakebot {

@@ -9,6 +9,9 @@
 #include <vector>
 
 #include "common/errors.hpp"
+#include "common/experiment_folder.hpp"
+#include "common/run_folder.hpp"
+#include "common/stats_csv.hpp"
 #include "report/gnuplot.hpp"
 
 namespace snakebot::report {

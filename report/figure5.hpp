@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "common/experiment_folder.hpp"
 #include "common/run_folder.hpp"
 #include "report/gnuplot.hpp"
 

@@ -7,8 +7,12 @@
 #include <map>
 #include <sstream>
 
+#include "common/best_files.hpp"
 #include "common/errors.hpp"
+#include "common/experiment_folder.hpp"
 #include "common/infix.hpp"
+#include "common/run_folder.hpp"
+#include "common/stats_csv.hpp"
 #include "report/eq1.hpp"
 #include "report/figure6.hpp"
 #include "report/gnuplot.hpp"

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/experiment_folder.hpp"
 #include "common/run_folder.hpp"
 #include "report/figure5.hpp"
 #include "report/gnuplot.hpp"

@@ -3,9 +3,11 @@
 #include <cinttypes>
 #include <cstdio>
 
+#include "common/best_files.hpp"
 #include "common/errors.hpp"
 #include "common/parse_number.hpp"
 #include "common/run_folder.hpp"
+#include "common/run_summary.hpp"
 #include "report/figure5.hpp"
 #include "report/figure6.hpp"
 #include "report/gnuplot.hpp"

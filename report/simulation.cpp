@@ -7,11 +7,16 @@
 #include <cstdio>
 #include <map>
 
+#include "common/best_files.hpp"
 #include "common/config_reader.hpp"
+#include "common/effective_config.hpp"
 #include "common/errors.hpp"
 #include "common/evolution_trials.hpp"
+#include "common/experiment_folder.hpp"
 #include "common/genome_xml.hpp"
 #include "common/parse_number.hpp"
+#include "common/run_folder.hpp"
+#include "common/stats_csv.hpp"
 #include "worker/scene.hpp"
 #include "worker/trial.hpp"
 #include "worker/trial_service.hpp"

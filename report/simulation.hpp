@@ -13,8 +13,10 @@
 #include <vector>
 
 #include "common/batch_evaluator.hpp"
+#include "common/experiment_folder.hpp"
 #include "common/fitness_aggregate.hpp"
 #include "common/genome_rules.hpp"
+#include "common/run_folder.hpp"
 #include "common/sim_def.hpp"
 #include "common/trial_types.hpp"
 #include "report/figure6.hpp"

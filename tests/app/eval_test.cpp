@@ -10,8 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "common/best_files.hpp"
 #include "common/genome_xml.hpp"
 #include "common/hall_of_fame.hpp"
+#include "common/run_summary.hpp"
 #include "run_helpers.hpp"
 
 namespace snakebot::testing {

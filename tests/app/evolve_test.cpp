@@ -17,6 +17,8 @@
 
 #include "common/checkpoint.hpp"
 #include "common/genome_key.hpp"
+#include "common/run_summary.hpp"
+#include "common/stats_csv.hpp"
 #include "run_helpers.hpp"
 
 namespace snakebot::testing {

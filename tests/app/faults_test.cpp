@@ -22,6 +22,7 @@
 
 #include "common/checkpoint.hpp"
 #include "common/run_folder.hpp"
+#include "common/run_summary.hpp"
 #include "common/text_file.hpp"
 #include "run_helpers.hpp"
 

@@ -14,6 +14,7 @@
 #include <string>
 
 #include "common/parse_number.hpp"
+#include "common/run_summary.hpp"
 #include "run_helpers.hpp"
 
 namespace snakebot::testing {

@@ -21,6 +21,8 @@
 
 #include "common/checkpoint.hpp"
 #include "common/errors.hpp"
+#include "common/run_summary.hpp"
+#include "common/stats_csv.hpp"
 
 namespace snakebot::testing {
 

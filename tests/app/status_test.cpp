@@ -6,7 +6,10 @@
 #include <filesystem>
 #include <string>
 
+#include "common/effective_config.hpp"
+#include "common/experiment_folder.hpp"
 #include "common/run_folder.hpp"
+#include "common/run_summary.hpp"
 #include "run_helpers.hpp"
 
 namespace snakebot::testing {

@@ -16,11 +16,14 @@
 #include <sstream>
 #include <tuple>
 
+#include "common/best_files.hpp"
 #include "common/config_reader.hpp"
 #include "common/errors.hpp"
 #include "common/genome_key.hpp"
 #include "common/genome_xml.hpp"
 #include "common/run_folder.hpp"
+#include "common/run_summary.hpp"
+#include "common/stats_csv.hpp"
 #include "common/text_file.hpp"
 #include "master/seeding.hpp"
 #include "master/stage_policy.hpp"

@@ -15,6 +15,10 @@
 #include <vector>
 
 #include "common/errors.hpp"
+#include "common/experiment_folder.hpp"
+#include "common/run_folder.hpp"
+#include "common/run_summary.hpp"
+#include "common/stats_csv.hpp"
 
 namespace snakebot::report {
 namespace {

@@ -13,9 +13,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "common/effective_config.hpp"
 #include "common/errors.hpp"
 #include "common/evolution_trials.hpp"
+#include "common/experiment_folder.hpp"
 #include "common/genome_xml.hpp"
+#include "common/run_folder.hpp"
+#include "common/run_summary.hpp"
+#include "common/stats_csv.hpp"
 #include "worker/trial.hpp"
 #include "worker/trial_service.hpp"
 

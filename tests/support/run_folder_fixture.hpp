@@ -8,7 +8,9 @@
 #include <vector>
 
 #include "common/config_reader.hpp"
-#include "common/run_folder.hpp"
+#include "common/effective_config.hpp"
+#include "common/run_summary.hpp"
+#include "common/stats_csv.hpp"
 #include "master/run_config.hpp"
 
 namespace snakebot::testing {
