@@ -68,7 +68,7 @@ SampleSummary summarise(const std::vector<TrialResult>& results) {
   for (const TrialResult& r : results)
     fitness.push_back(r.fitness);
   SampleSummary s = summarize(fitness);
-  s.mean = aggregate_fitness(fitness, FitnessAggregate::Mean);
+  s.mean = genome_fitness(results, FitnessAggregate::Mean);
   return s;
 }
 
@@ -226,7 +226,7 @@ int run_eval_recorded(const EvalOptions& o, const GenomeFile& file,
       TrajectoryRecorder* rec = (k == 0 && !o.trajectory_path.empty()) ? &recorder : nullptr;
       results.push_back(runner.run(e.genome, TrialSpec{e.scene, e.trial_seeds[k]}, rec));
     }
-    const double rerun = report::rerun_fitness(results, hall.aggregate);
+    const double rerun = genome_fitness(results, hall.aggregate);
     const bool same = rerun == e.fitness;
     identical += same ? 1 : 0;
     if (o.json) {

@@ -3,10 +3,13 @@
 // is collected into `effective()`, which a run writes into its folder.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <initializer_list>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -60,20 +63,20 @@ class TableReader {
   bool boolean(std::string_view key, bool fallback);
   std::string string(std::string_view key, const std::string& fallback);
 
-  // A string key restricted to the given names, returned as their enum values.
+  // A string key restricted to the names of an enum's name table (common/name_table.hpp),
+  // returned as their enum values.
+  template <class E, std::size_t N>
+  E choice(std::string_view key, E fallback,
+           const std::array<std::pair<std::string_view, E>, N>& names) {
+    return choice_in(key, fallback, std::span<const std::pair<std::string_view, E>>(names));
+  }
+  // The same with the names given here.
   template <class E>
   E choice(std::string_view key, E fallback,
            std::initializer_list<std::pair<std::string_view, E>> options) {
-    std::string fallback_name;
-    for (const auto& [name, value] : options)
-      if (value == fallback) fallback_name = std::string(name);
-    const std::string got = string(key, fallback_name);
-    for (const auto& [name, value] : options)
-      if (name == got) return value;
-    std::string names;
-    for (const auto& [name, value] : options)
-      names += (names.empty() ? "" : ", ") + std::string(name);
-    fail(key, "must be one of " + names + ", not \"" + excerpt(got) + "\"");
+    return choice_in(
+        key, fallback,
+        std::span<const std::pair<std::string_view, E>>(options.begin(), options.size()));
   }
 
   // The reader of a sub-table (an empty one if the key is absent). Call finish() on it too.
@@ -103,6 +106,20 @@ class TableReader {
   std::string fix_by_setting(std::string_view key, const std::string& value) const;
 
  private:
+  template <class E>
+  E choice_in(std::string_view key, E fallback,
+              std::span<const std::pair<std::string_view, E>> options) {
+    std::string fallback_name;
+    for (const auto& [name, value] : options)
+      if (value == fallback) fallback_name = std::string(name);
+    const std::string got = string(key, fallback_name);
+    for (const auto& [name, value] : options)
+      if (name == got) return value;
+    std::string names;
+    for (const auto& [name, value] : options)
+      names += (names.empty() ? "" : ", ") + std::string(name);
+    fail(key, "must be one of " + names + ", not \"" + excerpt(got) + "\"");
+  }
   const toml::node* find(std::string_view key);
   // "file:line: what", or "--set key=value: what" for a value from the command line.
   std::string where(const toml::node* n, const std::string& what) const;

@@ -1,20 +1,10 @@
 #include "common/evolution_trials.hpp"
 
-#include "common/name_table.hpp"
-
-#include <array>
-#include <utility>
-
 #include "common/random.hpp"
 
 namespace snakebot {
 
 namespace {
-constexpr std::array<std::pair<std::string_view, TrialSeedPolicy>, 2> kTrialSeedNames = {
-    {{"stage", TrialSeedPolicy::Stage}, {"generation", TrialSeedPolicy::Generation}}};
-constexpr std::array<std::pair<std::string_view, MapPolicy>, 3> kMapNames = {
-    {{"fixed", MapPolicy::Fixed}, {"run", MapPolicy::Run}, {"generation", MapPolicy::Generation}}};
-
 std::uint64_t map_seed(std::uint64_t run_seed, const TrialPolicy& p, Stage stage,
                        std::uint32_t generation, Terrain terrain) {
   if (stage == Stage::Locomotion || terrain == Terrain::Smooth) return p.fixed_map_seed;
@@ -35,16 +25,16 @@ std::uint64_t map_seed(std::uint64_t run_seed, const TrialPolicy& p, Stage stage
 }  // namespace
 
 std::string_view name(TrialSeedPolicy p) {
-  return name_of(kTrialSeedNames, p);
+  return name_of(kTrialSeedPolicyNames, p);
 }
 std::string_view name(MapPolicy p) {
-  return name_of(kMapNames, p);
+  return name_of(kMapPolicyNames, p);
 }
 std::optional<TrialSeedPolicy> trial_seed_policy_from_name(std::string_view n) {
-  return from_name(kTrialSeedNames, n);
+  return from_name(kTrialSeedPolicyNames, n);
 }
 std::optional<MapPolicy> map_policy_from_name(std::string_view n) {
-  return from_name(kMapNames, n);
+  return from_name(kMapPolicyNames, n);
 }
 
 GenerationTrials generation_trials(std::uint64_t run_seed, const TrialPolicy& policy, Stage stage,

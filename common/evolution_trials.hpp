@@ -9,6 +9,7 @@
 #include <string_view>
 #include <vector>
 
+#include "common/name_table.hpp"
 #include "common/stage.hpp"
 #include "common/trial_types.hpp"
 
@@ -28,6 +29,11 @@ enum class MapPolicy : std::uint8_t {
   Run,         // one map per run, derived from the run seed
   Generation,  // a fresh map every generation, the same for every genome of it
 };
+
+inline constexpr NameTable<TrialSeedPolicy, 2> kTrialSeedPolicyNames = {
+    {{"stage", TrialSeedPolicy::Stage}, {"generation", TrialSeedPolicy::Generation}}};
+inline constexpr NameTable<MapPolicy, 3> kMapPolicyNames = {
+    {{"fixed", MapPolicy::Fixed}, {"run", MapPolicy::Run}, {"generation", MapPolicy::Generation}}};
 
 std::string_view name(TrialSeedPolicy p);  // "stage", "generation"
 std::string_view name(MapPolicy p);        // "fixed", "run", "generation"

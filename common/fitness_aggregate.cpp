@@ -1,28 +1,18 @@
 #include "common/fitness_aggregate.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/sample_summary.hpp"
 
 namespace snakebot {
 
 std::string_view aggregate_name(FitnessAggregate a) {
-  switch (a) {
-    case FitnessAggregate::Mean:
-      return "mean";
-    case FitnessAggregate::Median:
-      return "median";
-    case FitnessAggregate::Minimum:
-      return "min";
-  }
-  return "?";
+  return name_of(kFitnessAggregateNames, a);
 }
 
 std::optional<FitnessAggregate> aggregate_from_name(std::string_view name) {
-  for (FitnessAggregate a :
-       {FitnessAggregate::Mean, FitnessAggregate::Median, FitnessAggregate::Minimum})
-    if (aggregate_name(a) == name) return a;
-  return std::nullopt;
+  return from_name(kFitnessAggregateNames, name);
 }
 
 double aggregate_fitness(std::vector<double> f, FitnessAggregate how) {
@@ -42,6 +32,19 @@ double aggregate_fitness(std::vector<double> f, FitnessAggregate how) {
       return *std::min_element(f.begin(), f.end());
   }
   return 0;
+}
+
+double trial_score(const TrialResult& result) {
+  return result.status == TrialStatus::Error || !std::isfinite(result.fitness) ? 0.0
+                                                                               : result.fitness;
+}
+
+double genome_fitness(const std::vector<TrialResult>& results, FitnessAggregate how) {
+  std::vector<double> scores;
+  scores.reserve(results.size());
+  for (const TrialResult& r : results)
+    scores.push_back(trial_score(r));
+  return aggregate_fitness(std::move(scores), how);
 }
 
 }  // namespace snakebot

@@ -1,4 +1,6 @@
-// Enum <-> name tables: the names used in configs, command lines, JSON and messages.
+// Enum <-> name tables: the names used in configs, command lines, JSON and messages. Every enum
+// with names has one table, in the order messages list them; name(), *_from_name() and the config
+// readers (TableReader::choice) all go through it.
 #pragma once
 
 #include <array>
@@ -8,6 +10,10 @@
 #include <utility>
 
 namespace snakebot {
+
+// The names of the N values of enum E, each once.
+template <class E, std::size_t N>
+using NameTable = std::array<std::pair<std::string_view, E>, N>;
 
 // The name of `e` in `table`, "?" if it has none.
 template <class E, std::size_t N>

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <string>
 
+#include "common/name_table.hpp"
+
 namespace snakebot {
 
 double PhysicsDef::snake_length_m() const {
@@ -37,12 +39,21 @@ SceneDef scene_def(ScenePreset preset) {
   return s;
 }
 
+namespace {
+constexpr NameTable<ScenePreset, 2> kScenePresetNames = {
+    {{"paper", ScenePreset::Paper}, {"easy-v1", ScenePreset::EasyV1}}};
+constexpr NameTable<CorridorExit, 2> kCorridorExitNames = {
+    {{"ends_trial", CorridorExit::EndsTrial}, {"open", CorridorExit::Open}}};
+constexpr NameTable<CorridorLid, 2> kCorridorLidNames = {
+    {{"open", CorridorLid::Open}, {"closed", CorridorLid::Closed}}};
+}  // namespace
+
 std::string_view name(ScenePreset p) {
-  return p == ScenePreset::EasyV1 ? "easy-v1" : "paper";
+  return name_of(kScenePresetNames, p);
 }
 
 std::string_view name(CorridorExit e) {
-  return e == CorridorExit::Open ? "open" : "ends_trial";
+  return name_of(kCorridorExitNames, e);
 }
 TerminalUnits default_terminal_units() {
   return TerminalUnits{};
@@ -99,9 +110,7 @@ PhysicsDef read_physics(TableReader& r) {
 
 SceneDef read_scene(TableReader& r, double segment_radius_m) {
   // The preset first: it gives every other key its default.
-  const ScenePreset preset = r.choice("preset", ScenePreset::Paper,
-                                      {{name(ScenePreset::Paper), ScenePreset::Paper},
-                                       {name(ScenePreset::EasyV1), ScenePreset::EasyV1}});
+  const ScenePreset preset = r.choice("preset", ScenePreset::Paper, kScenePresetNames);
   const SceneDef d = scene_def(preset);
   SceneDef s;
   s.preset = preset;
@@ -109,9 +118,7 @@ SceneDef read_scene(TableReader& r, double segment_radius_m) {
   s.corridor_length_lengths =
       r.real("corridor_length_lengths", d.corridor_length_lengths, 1.5, 1000.0);
   s.start_clearance_m = r.real("start_clearance_m", d.start_clearance_m, 0.0, 1.0);
-  s.exit = r.choice("exit", d.exit,
-                    {{name(CorridorExit::EndsTrial), CorridorExit::EndsTrial},
-                     {name(CorridorExit::Open), CorridorExit::Open}});
+  s.exit = r.choice("exit", d.exit, kCorridorExitNames);
   s.wall_height_m = r.real("wall_height_m", d.wall_height_m, 0.01, 10.0);
   // A centre above the walls ends a trial as Escaped: a snake at rest must be below that.
   if (s.wall_height_m <= segment_radius_m) {
@@ -123,7 +130,7 @@ SceneDef read_scene(TableReader& r, double segment_radius_m) {
   }
   s.wall_thickness_m = r.real("wall_thickness_m", d.wall_thickness_m, 0.01, 10.0);
   s.wall_friction = r.real("wall_friction", d.wall_friction, 0.0, 100.0);
-  s.lid = r.choice("lid", d.lid, {{"open", CorridorLid::Open}, {"closed", CorridorLid::Closed}});
+  s.lid = r.choice("lid", d.lid, kCorridorLidNames);
   s.floor_friction = r.real("floor_friction", d.floor_friction, 0.0, 100.0);
   s.tall_boxes_per_group = read_int(r, "tall_boxes_per_group", d.tall_boxes_per_group, 0, 100);
   s.tall_box_protrusion = r.real("tall_box_protrusion", d.tall_box_protrusion, 0.0, 0.95);

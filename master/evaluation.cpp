@@ -1,7 +1,6 @@
 #include "master/evaluation.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include "common/genome_xml.hpp"
 #include "master/trial_order.hpp"
@@ -68,13 +67,11 @@ std::optional<GenerationScore> PopulationEvaluator::evaluate(const std::vector<G
   GenerationScore score;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     TrialResult& r = results[j];
-    if (r.status == TrialStatus::Error) {
-      if (score.errors++ < 3) score.error_messages.push_back(r.message);
-      r.fitness = 0;
-    }
+    if (r.status == TrialStatus::Error && score.errors++ < 3)
+      score.error_messages.push_back(r.message);
     score.unstable += r.status == TrialStatus::Unstable ? 1 : 0;
     score.escaped += r.status == TrialStatus::Escaped ? 1 : 0;
-    if (!std::isfinite(r.fitness)) r.fitness = 0;
+    r.fitness = trial_score(r);
     known_[job_keys[j]] = r.fitness;
     cache_.push_back(
         CacheEntry{job_keys[j].genome, sc, job_keys[j].trial_seed, r.status, r.fitness});

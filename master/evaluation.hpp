@@ -41,8 +41,9 @@ class PopulationEvaluator {
   // Scores `population` on `trials`. First forgets the known results of any other trials: a
   // run's trials change only forward (stage 1 -> 2, smooth -> rough, or every generation under
   // the "generation" policies) and never come back, so this keeps the cache, and the checkpoint,
-  // to what can still be reused without changing any result. An error or a non-finite fitness
-  // scores 0. Nothing when the evaluator was stopped.
+  // to what can still be reused without changing any result. Each trial counts its
+  // trial_score() (common/fitness_aggregate.hpp: 0 for an error). Nothing when the evaluator was
+  // stopped.
   std::optional<GenerationScore> evaluate(const std::vector<Genome>& population,
                                           const GenerationTrials& trials);
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "common/name_table.hpp"
 #include "common/parse_number.hpp"
 
 namespace snakebot {
@@ -22,12 +23,19 @@ TreeLimits gt_tree_bound(const TreeLimits& seed, int control_depth, GtConstructi
                     .max_size = 2 * seed.max_size + 2 + r_size + gate_nodes};
 }
 
+namespace {
+constexpr NameTable<GtConstruction, 2> kGtConstructionNames = {
+    {{"preserving", GtConstruction::Preserving}, {"literal", GtConstruction::Literal}}};
+constexpr NameTable<SeedAssignment, 2> kSeedAssignmentNames = {
+    {{"round_robin", SeedAssignment::RoundRobin}, {"random", SeedAssignment::Random}}};
+}  // namespace
+
 std::string_view gt_construction_name(GtConstruction c) {
-  return c == GtConstruction::Preserving ? "preserving" : "literal";
+  return name_of(kGtConstructionNames, c);
 }
 
 std::string_view seed_assignment_name(SeedAssignment a) {
-  return a == SeedAssignment::RoundRobin ? "round_robin" : "random";
+  return name_of(kSeedAssignmentNames, a);
 }
 
 GpDef read_gp_def(TableReader& t) {
@@ -106,13 +114,9 @@ GpDef read_gp_def(TableReader& t) {
                 t.origin("population_size") < t.origin("pool_size")
                     ? t.fix_by_setting("population_size", std::to_string(d.pool_size))
                     : t.fix_by_setting("pool_size", std::to_string(d.population_size)));
-  d.gt_construction =
-      t.choice("gt_construction", d.gt_construction,
-               {{"preserving", GtConstruction::Preserving}, {"literal", GtConstruction::Literal}});
+  d.gt_construction = t.choice("gt_construction", d.gt_construction, kGtConstructionNames);
   d.gt_control_depth = level("gt_control_depth", d.gt_control_depth, 0, 10);
-  d.gt_seed_assignment =
-      t.choice("gt_seed_assignment", d.gt_seed_assignment,
-               {{"round_robin", SeedAssignment::RoundRobin}, {"random", SeedAssignment::Random}});
+  d.gt_seed_assignment = t.choice("gt_seed_assignment", d.gt_seed_assignment, kSeedAssignmentNames);
 
   // GT builds C(A, B) from stage-1 trees: the largest it can build must fit the stage-2 limits.
   const TreeLimits gt = gt_tree_bound(tight, d.gt_control_depth, d.gt_construction);

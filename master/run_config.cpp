@@ -9,37 +9,26 @@
 #include "common/effective_config.hpp"
 #include "common/errors.hpp"
 #include "common/hall_of_fame.hpp"
+#include "common/name_table.hpp"
 #include "common/parse_number.hpp"
 #include "common/text_file.hpp"
 
 namespace snakebot {
 
+namespace {
+constexpr NameTable<Stage1Stop, 3> kStage1StopNames = {{{"first", Stage1Stop::First},
+                                                        {"pool", Stage1Stop::Pool},
+                                                        {"generations", Stage1Stop::Generations}}};
+constexpr NameTable<PoolSource, 2> kPoolSourceNames = {
+    {{"hall_of_fame", PoolSource::HallOfFame}, {"last_generation", PoolSource::LastGeneration}}};
+}  // namespace
+
 std::string_view stage1_stop_name(Stage1Stop s) {
-  switch (s) {
-    case Stage1Stop::First:
-      return "first";
-    case Stage1Stop::Pool:
-      return "pool";
-    case Stage1Stop::Generations:
-      return "generations";
-  }
-  return "?";
+  return name_of(kStage1StopNames, s);
 }
 
 std::string_view pool_source_name(PoolSource s) {
-  return s == PoolSource::LastGeneration ? "last_generation" : "hall_of_fame";
-}
-
-std::string_view curriculum_name(Curriculum c) {
-  switch (c) {
-    case Curriculum::RoughAfterThreshold:
-      return "threshold";
-    case Curriculum::AlwaysSmooth:
-      return "smooth";
-    case Curriculum::AlwaysRough:
-      return "rough";
-  }
-  return "?";
+  return name_of(kPoolSourceNames, s);
 }
 
 std::string recorded_seed_pool(const std::string& path) {
@@ -52,9 +41,7 @@ RunConfig read_run_config(const toml::table& table, const std::string& source) {
   TableReader root(table, source);
 
   TableReader run = root.sub("run");
-  c.approach = run.choice(
-      "approach", Approach::Gt,
-      {{"canonical", Approach::Canonical}, {"seeding", Approach::Seeding}, {"gt", Approach::Gt}});
+  c.approach = run.choice("approach", Approach::Gt, kApproachNames);
   c.seed = static_cast<std::uint64_t>(run.integer("seed", 1, 0, INT64_MAX));
   c.canonical_generations =
       static_cast<std::uint32_t>(run.integer("canonical_generations", 80, 1, 100000));
@@ -63,42 +50,19 @@ RunConfig read_run_config(const toml::table& table, const std::string& source) {
   c.stage2_generations =
       static_cast<std::uint32_t>(run.integer("stage2_generations", 40, 1, 100000));
   c.target_fitness = run.real("target_fitness", 120, 0, 1e9);
-  c.stage1_stop = run.choice("stage1_stop", Stage1Stop::Pool,
-                             {{"first", Stage1Stop::First},
-                              {"pool", Stage1Stop::Pool},
-                              {"generations", Stage1Stop::Generations}});
+  c.stage1_stop = run.choice("stage1_stop", Stage1Stop::Pool, kStage1StopNames);
   c.seed_pool = run.string("seed_pool", "");
   if (!c.seed_pool.empty() && c.approach == Approach::Canonical)
     run.fail("seed_pool", "needs approach \"seeding\" or \"gt\" (canonical GP has no pool)");
   c.seed_pool = recorded_seed_pool(c.seed_pool);
   c.hall_of_fame = static_cast<std::uint32_t>(
       run.integer("hall_of_fame", 10, kHallOfFameMinSize, kHallOfFameMaxSize));
-  c.pool_from =
-      run.choice("pool_from", PoolSource::HallOfFame,
-                 {{pool_source_name(PoolSource::HallOfFame), PoolSource::HallOfFame},
-                  {pool_source_name(PoolSource::LastGeneration), PoolSource::LastGeneration}});
+  c.pool_from = run.choice("pool_from", PoolSource::HallOfFame, kPoolSourceNames);
   c.pool_trials = static_cast<std::uint32_t>(run.integer("pool_trials", 1, 1, 1000));
   run.finish();
 
   TableReader fit = root.sub("fitness");
-  c.trials = static_cast<int>(fit.integer("trials", 1, 1, 1000));
-  c.aggregate = fit.choice("aggregate", FitnessAggregate::Mean,
-                           {{"mean", FitnessAggregate::Mean},
-                            {"median", FitnessAggregate::Median},
-                            {"min", FitnessAggregate::Minimum}});
-  c.trial_seeds =
-      fit.choice("trial_seeds", TrialSeedPolicy::Generation,
-                 {{"stage", TrialSeedPolicy::Stage}, {"generation", TrialSeedPolicy::Generation}});
-  c.map = fit.choice("map", MapPolicy::Generation,
-                     {{"fixed", MapPolicy::Fixed},
-                      {"run", MapPolicy::Run},
-                      {"generation", MapPolicy::Generation}});
-  c.map_seed = static_cast<std::uint64_t>(fit.integer("map_seed", 1, 0, INT64_MAX));
-  c.curriculum = fit.choice("curriculum", Curriculum::RoughAfterThreshold,
-                            {{"threshold", Curriculum::RoughAfterThreshold},
-                             {"smooth", Curriculum::AlwaysSmooth},
-                             {"rough", Curriculum::AlwaysRough}});
-  c.rough_threshold = fit.real("rough_threshold", 60, 0, 1e9);
+  static_cast<FitnessConfig&>(c) = read_fitness_config(fit);
   fit.finish();
 
   TableReader gp = root.sub("gp");

@@ -10,20 +10,12 @@
 
 #include "common/dispatch.hpp"
 #include "common/evolution_trials.hpp"
-#include "common/fitness_aggregate.hpp"
+#include "common/fitness_config.hpp"
 #include "common/sim_def.hpp"
 #include "master/gp_def.hpp"
 #include "master/seeding.hpp"
 
 namespace snakebot {
-
-// When the corridor's rough terrain is present (stage 2 and canonical).
-enum class Curriculum : std::uint8_t {
-  RoughAfterThreshold,  // smooth until the best fitness reaches rough_threshold, rough after
-                        // (paper)
-  AlwaysSmooth,
-  AlwaysRough,
-};
 
 // When the sensorless stage 1 hands its pool on (before its generation cap).
 enum class Stage1Stop : std::uint8_t {
@@ -40,7 +32,8 @@ enum class PoolSource : std::uint8_t {
                    // rule before issue 21; a run folder written before it reads as this)
 };
 
-struct RunConfig {
+// The [fitness] keys are the base's (common/fitness_config.hpp: the reader the report shares).
+struct RunConfig : FitnessConfig {
   // [run]
   Approach approach = Approach::Gt;
   std::uint64_t seed = 1;                     // the run seed: every random stream derives from it
@@ -54,25 +47,11 @@ struct RunConfig {
   PoolSource pool_from = PoolSource::HallOfFame;  // where stage 1's pool comes from
   std::uint32_t pool_trials = 1;  // fresh trials each pool candidate is re-run on (HallOfFame)
 
-  // [fitness]
-  int trials = 1;  // trials per genome (N); 1 reproduces the paper
-  FitnessAggregate aggregate = FitnessAggregate::Mean;
-  // Fresh trial seeds and a fresh map every generation: measured (docs/manual.md "Fitness against
-  // chaotic physics"), best-of-run genomes that do better on unseen maps than with one map per run.
-  TrialSeedPolicy trial_seeds = TrialSeedPolicy::Generation;
-  MapPolicy map = MapPolicy::Generation;
-  std::uint64_t map_seed = 1;  // the corridor map (rough terrain) with MapPolicy::Fixed
-  Curriculum curriculum = Curriculum::RoughAfterThreshold;
-  double rough_threshold = 60;  // best fitness that switches rough terrain on
-
   GpDef gp;                  // [gp]
   SimDef sim;                // [physics] [scene] [controller]
   DispatchOptions dispatch;  // [dispatch]: how jobs reach workers; does not change results
 
   toml::table effective;  // every key with its value, defaults filled in
-
-  // The [fitness] keys that choose a generation's trials (generation_trials()).
-  TrialPolicy trial_policy() const { return TrialPolicy{trial_seeds, map, map_seed, trials}; }
 };
 
 // Reads a run config from a parsed table; `source` names the file in errors. Unknown keys, wrong
@@ -101,7 +80,6 @@ std::string config_text(const RunConfig& c);
 std::vector<std::string> evolution_differences(const toml::table& before, const toml::table& after);
 
 std::string_view stage1_stop_name(Stage1Stop s);  // "first", "pool", "generations"
-std::string_view curriculum_name(Curriculum c);
 std::string_view pool_source_name(PoolSource s);  // "hall_of_fame", "last_generation"
 
 }  // namespace snakebot

@@ -17,21 +17,11 @@
 namespace snakebot {
 
 std::string_view approach_name(Approach a) {
-  switch (a) {
-    case Approach::Canonical:
-      return "canonical";
-    case Approach::Seeding:
-      return "seeding";
-    case Approach::Gt:
-      return "gt";
-  }
-  return "?";
+  return name_of(kApproachNames, a);
 }
 
 std::optional<Approach> approach_from_name(std::string_view name) {
-  for (Approach a : {Approach::Canonical, Approach::Seeding, Approach::Gt})
-    if (approach_name(a) == name) return a;
-  return std::nullopt;
+  return from_name(kApproachNames, name);
 }
 
 std::vector<std::size_t> best_distinct_indices(const std::vector<Genome>& population,

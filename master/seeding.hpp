@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/genome.hpp"
+#include "common/name_table.hpp"
 #include "common/random.hpp"
 #include "common/stage.hpp"
 #include "master/gp_def.hpp"
@@ -21,6 +22,9 @@ enum class Approach : std::uint8_t {
   Seeding,    // stage 2 starts from the pool copied in unchanged plus random individuals
   Gt,         // stage 2 starts from the pool copied in plus C(A, B) individuals built from it
 };
+
+inline constexpr NameTable<Approach, 3> kApproachNames = {
+    {{"canonical", Approach::Canonical}, {"seeding", Approach::Seeding}, {"gt", Approach::Gt}}};
 
 std::string_view approach_name(Approach a);  // "canonical", "seeding", "gt"
 std::optional<Approach> approach_from_name(std::string_view name);

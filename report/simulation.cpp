@@ -13,6 +13,7 @@
 #include "common/errors.hpp"
 #include "common/evolution_trials.hpp"
 #include "common/experiment_folder.hpp"
+#include "common/fitness_config.hpp"
 #include "common/genome_xml.hpp"
 #include "common/parse_number.hpp"
 #include "common/run_folder.hpp"
@@ -143,28 +144,15 @@ std::optional<EvolutionTrial> evolution_trial(const RunFolder& run) {
   // config.toml is the effective config, every key written out by evolve. The fallbacks are the
   // behaviour of the code that wrote a folder without the key: the run config's defaults for
   // folders made by hand, and "stage" / "fixed" for runs of a snakebot before these policies.
-  TrialPolicy policy;
-  FitnessAggregate aggregate = FitnessAggregate::Mean;
+  FitnessConfig fitness_config = legacy_fitness_defaults();
   if (fs::exists(config)) {
     const toml::table table = read_config_toml(run.dir);
     TableReader root(table, config.string());
     TableReader fitness = root.sub("fitness");
-    policy.fixed_map_seed =
-        static_cast<std::uint64_t>(fitness.integer("map_seed", 1, 0, INT64_MAX));
-    policy.trials = static_cast<int>(fitness.integer("trials", 1, 1, 1000));
-    policy.trial_seeds = fitness.choice(
-        "trial_seeds", TrialSeedPolicy::Stage,
-        {{"stage", TrialSeedPolicy::Stage}, {"generation", TrialSeedPolicy::Generation}});
-    policy.map = fitness.choice("map", MapPolicy::Fixed,
-                                {{"fixed", MapPolicy::Fixed},
-                                 {"run", MapPolicy::Run},
-                                 {"generation", MapPolicy::Generation}});
-    const std::string how = fitness.string("aggregate", "mean");
-    const std::optional<FitnessAggregate> a = aggregate_from_name(how);
-    if (!a)
-      fitness.fail("aggregate", "must be one of mean, median, min, not \"" + excerpt(how) + "\"");
-    aggregate = *a;
+    fitness_config = read_fitness_config(fitness, legacy_fitness_defaults());
   }
+  const TrialPolicy policy = fitness_config.trial_policy();
+  const FitnessAggregate aggregate = fitness_config.aggregate;
   const auto make = [&](Stage stage, int generation, Terrain terrain) {
     const GenerationTrials g = generation_trials(run.summary->seed, policy, stage,
                                                  static_cast<std::uint32_t>(generation), terrain);
@@ -199,16 +187,6 @@ std::optional<EvolutionTrial> evolution_trial(const RunFolder& run) {
     return make(Stage::Sensing, static_cast<int>(row.generation), row.terrain);
   }
   return std::nullopt;
-}
-
-double rerun_fitness(const std::vector<TrialResult>& results, FitnessAggregate aggregate) {
-  std::vector<double> fitness;
-  // As the evolution counts a trial (master/evaluation.cpp): an error or a non-finite value
-  // scores 0.
-  for (const TrialResult& r : results)
-    fitness.push_back(r.status == TrialStatus::Error || !std::isfinite(r.fitness) ? 0.0
-                                                                                  : r.fitness);
-  return aggregate_fitness(std::move(fitness), aggregate);
 }
 
 BestRerun rerun_best_genome(const fs::path& dir) {
@@ -255,7 +233,7 @@ BestRerun rerun_best_genome(const fs::path& dir, ReportEvaluator& evaluator) {
   if (out.results.size() != jobs.size())
     throw RuntimeFailure("re-run of " + where + ": " + std::to_string(out.results.size()) +
                          " results for " + std::to_string(jobs.size()) + " trials");
-  out.rerun = rerun_fitness(out.results, out.evolved.aggregate);
+  out.rerun = genome_fitness(out.results, out.evolved.aggregate);
   return out;
 }
 

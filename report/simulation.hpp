@@ -123,10 +123,6 @@ TrialSpec unseen_corridor_trial(const UnseenTrial& t);
 TrajectoryPanel trajectory_panel(const std::string& name, const std::string& title,
                                  const ReplayTrial& trial);
 
-// The fitness the evolution gives a genome with these trial results: a trial that ended in an
-// error or with a non-finite fitness counts 0, then they combine by `aggregate` (in trial order).
-double rerun_fitness(const std::vector<TrialResult>& results, FitnessAggregate aggregate);
-
 // A run's best genome re-run in the trial(s) that scored it (`snakebot eval --run`).
 struct BestRerun {
   Genome genome;                     // the run's best.xml
