@@ -15,6 +15,7 @@
 #include "app/commands.hpp"
 #include "app/genome_input.hpp"
 #include "app/trial_options.hpp"
+#include "common/batch_evaluator.hpp"
 #include "common/config_reader.hpp"
 #include "common/errors.hpp"
 #include "common/fitness_aggregate.hpp"
@@ -22,8 +23,9 @@
 #include "common/sample_summary.hpp"
 #include "common/sim_def.hpp"
 #include "common/trial_types.hpp"
-#include "report/simulation.hpp"
+#include "report/best_rerun.hpp"
 #include "worker/trial.hpp"
+#include "worker/trial_service.hpp"
 
 namespace snakebot::app {
 
@@ -42,6 +44,27 @@ struct EvalOptions {
   std::string trajectory_path;
   bool json = false;
 };
+
+// Any valid genome may be evaluated, sensing or not.
+const GenomeRules kEvalRules{Sensing::On, TreeLimits{}};
+
+// The results of `jobs` in their order, run in this process (`eval` installs no stop handler: a
+// stop would be a fault).
+std::vector<TrialResult> run_trials(BatchEvaluator& evaluator, const std::vector<TrialJob>& jobs) {
+  TrialBatch batch = evaluator.evaluate(jobs);
+  if (batch.outcome != BatchOutcome::Complete)
+    throw RuntimeFailure("eval: the trials were stopped");
+  return std::move(batch.results);
+}
+
+// --trajectory: the trial `job` run once more, recorded (the same trial to the last bit: a run
+// does not depend on being recorded), as CSV into `path`.
+void write_trajectory(const std::string& path, const Genome& genome, const SimDef& def,
+                      const TrialJob& job) {
+  TrajectoryRecorder recorder;
+  TrialRunner(def).run(genome, job.trial, &recorder);
+  recorder.write_csv_file(path);
+}
 
 std::string json_string(const std::string& s) {
   std::string out = "\"";
@@ -205,8 +228,7 @@ int run_eval_recorded(const EvalOptions& o, const GenomeFile& file,
                       const std::vector<std::size_t>& chosen) {
   const HallOfFame& hall = *file.hall;
   const SimDef def = hall_sim_def(o.spec, o.genome_path);
-  TrialRunner runner(def);
-  TrajectoryRecorder recorder;
+  InProcessEvaluator evaluator(def, kEvalRules);
   const std::string source = std::filesystem::path(o.genome_path).filename().string();
   std::string json = "{\"hall_of_fame\": " + json_string(o.genome_path) + ", \"aggregate\": \"" +
                      std::string(aggregate_name(hall.aggregate)) + "\", ";
@@ -221,11 +243,11 @@ int run_eval_recorded(const EvalOptions& o, const GenomeFile& file,
   std::size_t identical = 0;
   for (const std::size_t g : chosen) {
     const HallOfFameEntry& e = hall.entries[g];
-    std::vector<TrialResult> results;
-    for (std::size_t k = 0; k < e.trial_seeds.size(); ++k) {
-      TrajectoryRecorder* rec = (k == 0 && !o.trajectory_path.empty()) ? &recorder : nullptr;
-      results.push_back(runner.run(e.genome, TrialSpec{e.scene, e.trial_seeds[k]}, rec));
-    }
+    std::vector<TrialJob> jobs;
+    for (const std::uint64_t seed : e.trial_seeds)
+      jobs.push_back(TrialJob{&e.genome, TrialSpec{e.scene, seed}});
+    const std::vector<TrialResult> results = run_trials(evaluator, jobs);
+    if (!o.trajectory_path.empty()) write_trajectory(o.trajectory_path, e.genome, def, jobs[0]);
     const double rerun = genome_fitness(results, hall.aggregate);
     const bool same = rerun == e.fitness;
     identical += same ? 1 : 0;
@@ -250,7 +272,6 @@ int run_eval_recorded(const EvalOptions& o, const GenomeFile& file,
                                       "re-run", same)
                             .c_str());
   }
-  if (!o.trajectory_path.empty()) recorder.write_csv_file(o.trajectory_path);
   if (o.json)
     std::printf("%s]}\n", json.c_str());
   else if (chosen.size() > 1)
@@ -260,10 +281,8 @@ int run_eval_recorded(const EvalOptions& o, const GenomeFile& file,
 }
 
 int run_eval(const EvalOptions& o) {
-  // Any valid genome may be evaluated, sensing or not.
-  const GenomeFile file =
-      read_genome_input(o.genome_path, GenomeRules{Sensing::On, TreeLimits{}},
-                        "re-runs its best genome in the trial(s) that scored it");
+  const GenomeFile file = read_genome_input(
+      o.genome_path, kEvalRules, "re-runs its best genome in the trial(s) that scored it");
   const bool pool = file.kind != GenomeFileKind::Genome;
   if (file.records.empty())
     throw InputError(o.genome_path + ": " + (file.hall ? "the hall of fame" : "the pool") +
@@ -277,19 +296,22 @@ int run_eval(const EvalOptions& o) {
   const SimDef def = trial_sim_def(o.spec);
   const SceneSpec scene = trial_scene(o.spec);
 
-  TrialRunner runner(def);
-  TrajectoryRecorder recorder;
+  InProcessEvaluator evaluator(def, kEvalRules);
   std::vector<std::uint64_t> seeds;
   for (int k = 0; k < o.trials; ++k)
     seeds.push_back(o.spec.trial_seed + static_cast<std::uint64_t>(k));
-  std::vector<std::vector<TrialResult>> results(file.records.size());
+  // Every trial of every chosen genome in one batch, genome by genome.
+  std::vector<TrialJob> jobs;
   for (const std::size_t g : chosen)
-    for (std::size_t k = 0; k < seeds.size(); ++k) {
-      // The trajectory is that of the first trial (seed --trial-seed).
-      TrajectoryRecorder* rec = (k == 0 && !o.trajectory_path.empty()) ? &recorder : nullptr;
-      results[g].push_back(runner.run(file.records[g].genome, TrialSpec{scene, seeds[k]}, rec));
-    }
-  if (!o.trajectory_path.empty()) recorder.write_csv_file(o.trajectory_path);
+    for (const std::uint64_t seed : seeds)
+      jobs.push_back(TrialJob{&file.records[g].genome, TrialSpec{scene, seed}});
+  const std::vector<TrialResult> all = run_trials(evaluator, jobs);
+  std::vector<std::vector<TrialResult>> results(file.records.size());
+  for (std::size_t j = 0; j < jobs.size(); ++j)
+    results[chosen[j / seeds.size()]].push_back(all[j]);
+  // The trajectory is that of the first trial (seed --trial-seed).
+  if (!o.trajectory_path.empty())
+    write_trajectory(o.trajectory_path, *jobs[0].genome, def, jobs[0]);
   if (pool && o.json)
     print_pool_json(o, scene, file.records, chosen, results, seeds);
   else if (pool)

@@ -21,9 +21,9 @@
 #include "common/genome_xml.hpp"
 #include "common/sim_def.hpp"
 #include "common/trial_types.hpp"
+#include "report/best_rerun.hpp"
 #include "report/progress.hpp"
 #include "report/replay_page.hpp"
-#include "report/simulation.hpp"
 #include "report/video.hpp"
 
 namespace snakebot::app {

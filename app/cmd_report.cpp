@@ -20,8 +20,10 @@
 #include "common/run_folder.hpp"
 #include "master/experiment.hpp"
 #include "report/report.hpp"
+#include "report/report_extras.hpp"
 #include "report/run_report.hpp"
-#include "report/simulation.hpp"
+#include "report/run_trials.hpp"
+#include "report/served_evaluator.hpp"
 
 namespace snakebot::app {
 
@@ -136,7 +138,7 @@ int run_report(const ReportArgs& args, const MpiEnvironment& mpi) {
         sim.success_threshold = args.threshold;
         sim.feedback = feedback_of(args);
         fs::create_directories(out);
-        report::ReportEvaluator evaluator(cluster, served);
+        report::ServedEvaluator evaluator(cluster, served);
         const report::ReportExtras extras =
             report::simulate_report_extras(ex, out, sim, options.rendering, evaluator);
         const report::ReportResult r = report::write_report(ex, out, options, extras);
@@ -173,7 +175,7 @@ int run_run_report(const ReportArgs& args, const MpiEnvironment& mpi) {
         options.feedback = feedback_of(args);
         const fs::path out =
             args.out.empty() ? fs::path(args.run_dir) / "report" : fs::path(args.out);
-        report::ReportEvaluator evaluator(cluster, served);
+        report::ServedEvaluator evaluator(cluster, served);
         const report::RunReportResult r =
             report::write_run_report(args.run_dir, out, options, evaluator);
         std::printf("report: %s (convergence%s%s)\n", r.markdown.string().c_str(),

@@ -9,6 +9,7 @@
 #include "common/fitness_aggregate.hpp"
 #include "common/parse_number.hpp"
 #include "common/run_folder.hpp"
+#include "report/run_trials.hpp"
 
 namespace snakebot::app {
 

@@ -10,7 +10,7 @@
 #include "common/fitness_aggregate.hpp"
 #include "common/sim_def.hpp"
 #include "common/trial_types.hpp"
-#include "report/simulation.hpp"
+#include "report/best_rerun.hpp"
 
 namespace snakebot::app {
 

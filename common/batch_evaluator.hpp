@@ -1,8 +1,14 @@
 // The one way trials are run in batches (pagmo's "batch fitness evaluator"): trial jobs in, trial
 // results out, in the same order. Implementations: in this process (worker/trial_service.hpp's
-// InProcessEvaluator) and on worker ranks over a Transport (common/dispatch.hpp's
-// DispatchEvaluator). The evolution, the report and `eval` use it; a result never depends on
+// InProcessEvaluator), on worker ranks over a Transport (common/dispatch.hpp's
+// DispatchEvaluator), and the report's mix of both (report/served_evaluator.hpp). The evolution,
+// `eval`, `replay` and the report all run their trials through it; a result never depends on
 // which implementation ran it, nor on the number of ranks.
+//
+// A job may carry its own simulation settings (TrialJob::def): the report and `eval --run` re-run
+// each genome with the SimDef of the run that evolved it. InProcessEvaluator runs any SimDef; the
+// worker ranks behind a DispatchEvaluator serve the one they were started with, so a job with
+// other settings must not reach it: report/served_evaluator.hpp sends those to this process.
 #pragma once
 
 #include <cstdint>
@@ -11,15 +17,18 @@
 
 #include "common/genome.hpp"
 #include "common/process_usage.hpp"
+#include "common/sim_def.hpp"
 #include "common/trial_types.hpp"
 
 namespace snakebot {
 
-// One trial: a genome (alive for the call) in a scene with a trial seed. The simulation settings
-// (SimDef) and the genome rules are the evaluator's.
+// One trial: a genome (alive for the call) in a scene with a trial seed. The genome rules are the
+// evaluator's; so are the simulation settings unless the job names its own.
 struct TrialJob {
   const Genome* genome = nullptr;
   TrialSpec trial;
+  const SimDef* def = nullptr;  // the settings to run it with (alive for the call); null: the
+                                // evaluator's
 };
 
 enum class BatchOutcome : std::uint8_t { Complete, Stopped };

@@ -7,6 +7,7 @@
 
 #include "common/errors.hpp"
 #include "common/random.hpp"
+#include "report/served_evaluator.hpp"
 
 namespace snakebot::report {
 
@@ -28,6 +29,26 @@ std::vector<RobustnessJob> robustness_jobs(std::size_t genomes,
     for (const UnseenTrial& t : trials)
       jobs.push_back({g, t});
   return jobs;
+}
+
+TrialSpec unseen_corridor_trial(const UnseenTrial& t) {
+  return TrialSpec{SceneSpec{SceneKind::Corridor, Terrain::Rough, t.map_seed}, t.trial_seed};
+}
+
+std::vector<std::vector<double>> rerun_on_unseen_trials(const std::vector<BestOfRun>& genomes,
+                                                        const std::vector<const SimDef*>& defs,
+                                                        const std::vector<UnseenTrial>& trials,
+                                                        BatchEvaluator& evaluator,
+                                                        const Feedback& feedback) {
+  std::vector<TrialJob> jobs;
+  for (const RobustnessJob& j : robustness_jobs(genomes.size(), trials))
+    jobs.push_back(
+        TrialJob{&genomes[j.genome].genome, unseen_corridor_trial(j.trial), defs[j.genome]});
+  Progress progress("report: robustness", "trials", jobs.size(), feedback.progress);
+  std::vector<double> trial_fitness;
+  for (const TrialResult& r : evaluate_all(evaluator, jobs, feedback, &progress))
+    trial_fitness.push_back(r.fitness);
+  return fitness_by_genome(genomes.size(), trials, trial_fitness);
 }
 
 std::vector<std::vector<double>> fitness_by_genome(std::size_t genomes,

@@ -1,7 +1,7 @@
 // Robustness (the paper's qualitative "re-run on maps with differently arranged obstacles", made
 // quantitative): every best-of-run genome re-evaluated on N unseen corridor maps with unseen trial
-// seeds, summarised per approach. The simulation is the caller's (report/simulation.hpp runs the
-// jobs through its evaluator), so this part does not depend on the worker.
+// seeds, summarised per approach. The trials run through the caller's BatchEvaluator, each with
+// its genome's own SimDef, so this part does not depend on the worker.
 #pragma once
 
 #include <cstddef>
@@ -9,7 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "common/batch_evaluator.hpp"
 #include "common/genome.hpp"
+#include "common/sim_def.hpp"
+#include "common/trial_types.hpp"
+#include "report/progress.hpp"
 
 namespace snakebot::report {
 
@@ -49,6 +53,18 @@ std::vector<RobustnessJob> robustness_jobs(std::size_t genomes,
 std::vector<std::vector<double>> fitness_by_genome(std::size_t genomes,
                                                    const std::vector<UnseenTrial>& trials,
                                                    const std::vector<double>& fitness);
+
+// An unseen trial as a trial of the rough corridor.
+TrialSpec unseen_corridor_trial(const UnseenTrial& t);
+
+// The fitness of every genome in every trial (fitness_by_genome()'s form): robustness_jobs()
+// through `evaluator` in one batch, genome g with the simulation settings `defs[g]`, counted on a
+// progress line "report: robustness". RuntimeFailure if the trials were stopped.
+std::vector<std::vector<double>> rerun_on_unseen_trials(const std::vector<BestOfRun>& genomes,
+                                                        const std::vector<const SimDef*>& defs,
+                                                        const std::vector<UnseenTrial>& trials,
+                                                        BatchEvaluator& evaluator,
+                                                        const Feedback& feedback);
 
 struct RobustnessRow {
   std::string approach;

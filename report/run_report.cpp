@@ -10,6 +10,7 @@
 #include "common/run_summary.hpp"
 #include "report/figure5.hpp"
 #include "report/figure6.hpp"
+#include "report/figure6_panels.hpp"
 #include "report/gnuplot.hpp"
 #include "report/replay_page.hpp"
 
@@ -34,7 +35,7 @@ std::string figure_markdown(const FigureResult& f, const std::string& what) {
 }  // namespace
 
 RunReportResult write_run_report(const fs::path& run_dir, const fs::path& out_dir,
-                                 const RunReportOptions& options, ReportEvaluator& evaluator) {
+                                 const RunReportOptions& options, BatchEvaluator& evaluator) {
   const std::string where = run_dir.string();
   if (!fs::is_directory(run_dir))
     throw InputError(where + ": not a folder (expected a run folder)");

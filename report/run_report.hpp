@@ -7,8 +7,9 @@
 #include <optional>
 #include <string>
 
+#include "report/best_rerun.hpp"
 #include "report/gnuplot.hpp"
-#include "report/simulation.hpp"
+#include "report/progress.hpp"
 
 namespace snakebot::report {
 
@@ -34,6 +35,6 @@ struct RunReportResult {
 // a run folder, its files cannot be read, or it has no generation yet.
 RunReportResult write_run_report(const std::filesystem::path& run_dir,
                                  const std::filesystem::path& out_dir,
-                                 const RunReportOptions& options, ReportEvaluator& evaluator);
+                                 const RunReportOptions& options, BatchEvaluator& evaluator);
 
 }  // namespace snakebot::report

@@ -16,6 +16,14 @@ TrialResult error_result(std::string message) {
 }
 }  // namespace
 
+TrialRunner& InProcessEvaluator::runner_for(const TrialJob& job) {
+  if (job.def == nullptr || *job.def == runner_.def()) return runner_;
+  for (const std::unique_ptr<TrialRunner>& r : other_runners_)
+    if (r->def() == *job.def) return *r;
+  other_runners_.push_back(std::make_unique<TrialRunner>(*job.def));
+  return *other_runners_.back();
+}
+
 TrialBatch InProcessEvaluator::evaluate(const std::vector<TrialJob>& jobs) {
   TrialBatch batch;
   batch.results.reserve(jobs.size());
@@ -31,7 +39,7 @@ TrialBatch InProcessEvaluator::evaluate(const std::vector<TrialJob>& jobs) {
       continue;
     }
     try {
-      batch.results.push_back(runner_.run(*job.genome, job.trial));
+      batch.results.push_back(runner_for(job).run(*job.genome, job.trial));
     } catch (const std::exception& e) {
       batch.results.push_back(error_result(e.what()));
     }

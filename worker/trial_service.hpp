@@ -4,8 +4,10 @@
 // with status error.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "common/batch_evaluator.hpp"
 #include "common/genome_rules.hpp"
@@ -16,8 +18,9 @@
 
 namespace snakebot {
 
-// Runs every job in this process, one after the other, with the simulation `def`. A genome
-// breaking `rules` gives status Error, as on a worker rank (which reads it with the same rules).
+// Runs every job in this process, one after the other, with the simulation `def` (or the job's
+// own, TrialJob::def: one TrialRunner per SimDef met, kept). A genome breaking `rules` gives
+// status Error, as on a worker rank (which reads it with the same rules).
 class InProcessEvaluator final : public BatchEvaluator {
  public:
   InProcessEvaluator(const SimDef& def, GenomeRules rules) : runner_(def), rules_(rules) {}
@@ -26,8 +29,11 @@ class InProcessEvaluator final : public BatchEvaluator {
   int ranks() const override { return 1; }
 
  private:
+  TrialRunner& runner_for(const TrialJob& job);
+
   TrialRunner runner_;
   GenomeRules rules_;
+  std::vector<std::unique_ptr<TrialRunner>> other_runners_;  // of the jobs' other SimDefs
 };
 
 // Decodes a request, reads and checks its genome with `rules`, runs the trial, encodes the
