@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <optional>
 
+#include "common/experiment_folder.hpp"
 #include "common/run_folder.hpp"
 #include "report/best_genomes.hpp"
 #include "report/experiment_statistics.hpp"

@@ -5,8 +5,11 @@
 
 #include "common/errors.hpp"
 #include "common/parse_number.hpp"
+#include "common/batch_evaluator.hpp"
 #include "common/run_folder.hpp"
+#include "common/run_summary.hpp"
 #include "report/figure6.hpp"
+#include "report/figure6_panels.hpp"
 #include "report/gnuplot.hpp"
 #include "report/replay_page.hpp"
 #include "report/run_convergence.hpp"
@@ -51,7 +54,7 @@ RunFolder read_reported_run(const fs::path& run_dir) {
 
 // The best genome in the trial that scored it: the trajectory's and the replay page's trial;
 // none (and in `why` why not) when there is no such genome or its trial could not run.
-std::optional<RunReplay> best_trial(const fs::path& run_dir, ReportEvaluator& evaluator,
+std::optional<RunReplay> best_trial(const fs::path& run_dir, BatchEvaluator& evaluator,
                                     std::string& why) {
   std::optional<RunReplay> replay;
   try {
@@ -174,7 +177,7 @@ std::string replay_section(const RunReportResult& result, const RunReportOptions
 }  // namespace
 
 RunReportResult write_run_report(const fs::path& run_dir, const fs::path& out_dir,
-                                 const RunReportOptions& options, ReportEvaluator& evaluator) {
+                                 const RunReportOptions& options, BatchEvaluator& evaluator) {
   const RunFolder run = read_reported_run(run_dir);
   fs::create_directories(out_dir);
   RunReportResult result;

@@ -7,6 +7,14 @@
 
 namespace snakebot {
 
+TrialRunner& InProcessEvaluator::runner_for(const TrialJob& job) {
+  if (job.def == nullptr || *job.def == runner_.def()) return runner_;
+  for (const std::unique_ptr<TrialRunner>& r : other_runners_)
+    if (r->def() == *job.def) return *r;
+  other_runners_.push_back(std::make_unique<TrialRunner>(*job.def));
+  return *other_runners_.back();
+}
+
 TrialBatch InProcessEvaluator::evaluate(const std::vector<TrialJob>& jobs) {
   TrialBatch batch;
   batch.results.reserve(jobs.size());
@@ -21,7 +29,7 @@ TrialBatch InProcessEvaluator::evaluate(const std::vector<TrialJob>& jobs) {
     if (const auto violation = check_genome(*job.genome, rules_))
       batch.results.push_back(trial_error("trial genome: " + *violation));
     else
-      batch.results.push_back(runner_.run(*job.genome, job.trial));
+      batch.results.push_back(runner_for(job).run(*job.genome, job.trial));
   }
   return batch;
 }

@@ -14,8 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "common/best_files.hpp"
 #include "common/genome_xml.hpp"
 #include "common/hall_of_fame.hpp"
+#include "common/run_summary.hpp"
 #include "run_helpers.hpp"
 #include "worker/ode_fixture.hpp"
 #include "worker/trial.hpp"

@@ -21,6 +21,8 @@
 
 #include "common/checkpoint.hpp"
 #include "common/errors.hpp"
+#include "common/run_summary.hpp"
+#include "common/stats_csv.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace snakebot::testing {
