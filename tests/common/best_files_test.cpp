@@ -8,7 +8,7 @@
 
 #include "common/genome_xml.hpp"
 #include "support/input_error.hpp"
-#include "support/temp_folder.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -16,7 +16,7 @@ namespace {
 using ::testing::HasSubstr;
 using testing::input_error_of;
 
-class BestFiles : public testing::TempFolderTest {};
+class BestFiles : public testing::ScratchDirTest {};
 
 TEST_F(BestFiles, EachFileIsReadBackAsWritten) {
   const Genome g =

@@ -8,12 +8,12 @@
 
 #include "common/config_reader.hpp"
 #include "common/text_file.hpp"
-#include "support/temp_folder.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
 
-class EffectiveConfigFile : public testing::TempFolderTest {};
+class EffectiveConfigFile : public testing::ScratchDirTest {};
 
 TEST_F(EffectiveConfigFile, IsReadBackAsWritten) {
   const std::string config = "# effective\n[gp]\npopulation_size = 7\n";

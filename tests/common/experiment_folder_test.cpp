@@ -11,7 +11,7 @@
 #include "common/run_summary.hpp"
 #include "common/stats_csv.hpp"
 #include "support/input_error.hpp"
-#include "support/temp_folder.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using testing::input_error_of;
 
-class ExperimentFolderFiles : public testing::TempFolderTest {};
+class ExperimentFolderFiles : public testing::ScratchDirTest {};
 
 TEST_F(ExperimentFolderFiles, TheExperimentFolderLayout) {
   EXPECT_EQ(run_folder_name(7), "run-07");

@@ -16,7 +16,7 @@
 #include "common/run_lock.hpp"
 #include "support/files.hpp"
 #include "support/input_error.hpp"
-#include "support/temp_folder.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using testing::input_error_of;
 
-class RunFolderFiles : public testing::TempFolderTest {};
+class RunFolderFiles : public testing::ScratchDirTest {};
 
 TEST_F(RunFolderFiles, EveryFileIsRead) {
   RunSummary s;

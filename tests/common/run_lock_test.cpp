@@ -16,7 +16,7 @@
 
 #include "support/files.hpp"
 #include "support/input_error.hpp"
-#include "support/temp_folder.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -25,7 +25,7 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using testing::input_error_of;
 
-class RunLock : public testing::TempFolderTest {};
+class RunLock : public testing::ScratchDirTest {};
 
 // One process at a time: a second lock is refused naming the holder; the kernel releases the
 // lock when its holder ends, also by SIGKILL.

@@ -12,7 +12,7 @@
 #include <string>
 
 #include "support/input_error.hpp"
-#include "support/temp_folder.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -190,7 +190,7 @@ TEST(RunStatusNames, RoundTrip) {
   EXPECT_EQ(run_status_from_name("failed"), std::nullopt);
 }
 
-class SummaryFile : public testing::TempFolderTest {};
+class SummaryFile : public testing::ScratchDirTest {};
 
 TEST_F(SummaryFile, IsReadBackAsWritten) {
   EXPECT_EQ(read_summary(dir_), std::nullopt);

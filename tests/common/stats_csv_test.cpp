@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "support/input_error.hpp"
-#include "support/temp_folder.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot {
 namespace {
@@ -127,7 +127,7 @@ TEST(StatsCsv, TimesAreRoundedToTheMillisecond) {
   EXPECT_EQ(round_to_milliseconds(257.9725001), 257.973);
 }
 
-class StatsCsvFile : public testing::TempFolderTest {};
+class StatsCsvFile : public testing::ScratchDirTest {};
 
 TEST_F(StatsCsvFile, IsReadBackAsWritten) {
   write_stats(dir_, some_rows());

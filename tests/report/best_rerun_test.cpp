@@ -1,5 +1,6 @@
 // A run's best genome re-run in the trials that scored it, through the evaluator it is given, and
 // the replay page of one of them.
+#include "support/scratch_dir.hpp"
 #include "report/best_rerun.hpp"
 #include "support/files.hpp"
 #include "support/run_folder_fixture.hpp"
@@ -36,14 +37,10 @@ using testing::spit;
 
 // A run folder whose best genome (the sidewinder) scored `fitness` in the corridor: 1-second
 // trials, [fitness] trials = 2, aggregate = "min", run seed 5, stage-2 generation 3, smooth.
-class RerunBestTest : public ::testing::Test {
+class RerunBestTest : public snakebot::testing::ScratchDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("snakebot-rerun-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
+    ScratchDirTest::SetUp();
     write_config_toml(
         dir_, testing::run_config_text({"fitness.trials=2", "fitness.aggregate=\"min\"",
                                         "fitness.map_seed=4", "fitness.trial_seeds=\"stage\"",
@@ -65,7 +62,6 @@ class RerunBestTest : public ::testing::Test {
               .fitness);
     write_summary(std::min(fitness_[0], fitness_[1]), Stage::Sensing);
   }
-  void TearDown() override { fs::remove_all(dir_); }
   void write_summary(double best, Stage stage) {
     RunSummary s = testing::corridor_summary(best, 3);
     s.seed = 5;
@@ -74,7 +70,6 @@ class RerunBestTest : public ::testing::Test {
     write_stats(dir_, {testing::stats_row(Stage::Sensing, 2, 1),
                        testing::stats_row(Stage::Sensing, 3, best)});
   }
-  fs::path dir_;
   std::vector<double> fitness_;
 };
 

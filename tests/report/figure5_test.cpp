@@ -3,6 +3,7 @@
 // without an empty cell; against generations (integer ticks) or evaluations; the line at the
 // threshold, where rough terrain switched on, a visible point for a stage of one generation, a
 // legend of what is drawn, PNG and PDF (or SVG).
+#include "support/scratch_dir.hpp"
 #include "report/figure5.hpp"
 #include "support/files.hpp"
 #include "support/run_folder_fixture.hpp"
@@ -77,13 +78,10 @@ std::size_t count(const std::string& text, const std::string& literal) {
   return n;
 }
 
-class Figure5Test : public ::testing::Test {
+class Figure5Test : public snakebot::testing::ScratchDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("snakebot-fig5-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    ScratchDirTest::SetUp();
     // canonical climbs to 150 (rough from generation 3), gt stays below 60 but has a stage 1
     // reaching 80 on the plain.
     write_run(dir_, "canonical", 0, {20, 40, 60, 90, 150, 150, 150, 150, 150, 150, 150, 150}, 0, 3);
@@ -91,8 +89,6 @@ class Figure5Test : public ::testing::Test {
     write_run(dir_, "gt", 0, {40, 50, 55}, 5, 1);
     write_run(dir_, "gt", 1, {30, 35, 45}, 5, -1, RunStatus::Running);
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
 };
 
 TEST_F(Figure5Test, CorridorPanelsEndAtTheCapWithTheThresholdLine) {

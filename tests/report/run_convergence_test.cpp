@@ -1,5 +1,6 @@
 // One run's convergence: a panel per stage with its data file, the lettered titles, where rough
 // terrain switched on, the legend, and an InputError for a run without a generation.
+#include "support/scratch_dir.hpp"
 #include "report/run_convergence.hpp"
 #include "support/files.hpp"
 #include "support/run_folder_fixture.hpp"
@@ -33,13 +34,10 @@ std::vector<std::string> titles(const std::string& gp) {
   return out;
 }
 
-class RunConvergenceTest : public ::testing::Test {
+class RunConvergenceTest : public snakebot::testing::ScratchDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("snakebot-run-convergence-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    ScratchDirTest::SetUp();
     // Five sensorless generations, then stage-2 bests 40, 50, 55, rough from generation 1.
     std::vector<StatsRow> rows;
     for (std::uint32_t g = 0; g < 5; ++g)
@@ -56,8 +54,6 @@ class RunConvergenceTest : public ::testing::Test {
     testing::write_run_folder(dir_ / "run", testing::corridor_summary(55, 2), rows,
                               {"run.approach=\"gt\""});
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
 };
 
 TEST_F(RunConvergenceTest, APanelPerStage) {

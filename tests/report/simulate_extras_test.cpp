@@ -1,5 +1,6 @@
 // What the simulation adds to a report, on real genomes: best.xml reading, Figure 6 over the
 // corridor map, robustness on unseen maps, and the Eq. 1 check in report.md.
+#include "support/scratch_dir.hpp"
 #include "report/simulate_extras.hpp"
 #include "support/files.hpp"
 #include "support/run_folder_fixture.hpp"
@@ -46,20 +47,15 @@ void write_run(const fs::path& dir, double best, const std::string& genome_file)
                   dir / "best.xml");
 }
 
-class SimulationReportTest : public ::testing::Test {
+class SimulationReportTest : public snakebot::testing::ScratchDirTest {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("snakebot-sim-report-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
+    ScratchDirTest::SetUp();
     write_run(dir_ / "gt" / "run-00", 110, "sidewinder.xml");
     write_run(dir_ / "gt" / "run-01", 90, "stage2-sensing.xml");
     write_run(dir_ / "canonical" / "run-00", 40, "example.xml");
     write_run(dir_ / "canonical" / "run-01", 30, "");  // no best.xml
   }
-  void TearDown() override { fs::remove_all(dir_); }
-  fs::path dir_;
 };
 
 TEST_F(SimulationReportTest, BestGenomesAreReadAndMissingOnesListed) {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "support/scratch_dir.hpp"
 #include "common/run_folder.hpp"
 #include "report/robustness.hpp"
 #include "support/run_folder_fixture.hpp"
@@ -46,14 +47,10 @@ inline void write_linear_run(const std::filesystem::path& exp, const std::string
 }
 
 // The experiment folder in a fresh temporary folder `dir_`, removed after the test.
-class ExperimentFolderTest : public ::testing::Test {
+class ExperimentFolderTest : public snakebot::testing::ScratchDirTest {
  protected:
   void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("snakebot-report-test-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->test_suite_name() + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    std::filesystem::remove_all(dir_);
+    ScratchDirTest::SetUp();
     // canonical: 20, 40, 60, 105 (the last succeeds at generation 4 of 5).
     write_linear_run(dir_, "canonical", 0, 20, 5, 0);
     write_linear_run(dir_, "canonical", 1, 40, 5, 0);
@@ -64,8 +61,6 @@ class ExperimentFolderTest : public ::testing::Test {
     write_linear_run(dir_, "gt", 1, 110, 4, 3);
     write_linear_run(dir_, "gt", 2, 125, 3, 3);
   }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::filesystem::path dir_;
 };
 
 // Robust values for the fixture's finished runs (canonical 0..3, gt 0..2), and one for a run that
