@@ -27,7 +27,7 @@ snakebot_require(pugixml "pugixml" libpugixml-dev)
 snakebot_require(spdlog "spdlog" libspdlog-dev)
 snakebot_require(CLI11 "CLI11 (header-only)" libcli11-dev)
 snakebot_require(tomlplusplus "toml++ (header-only)" libtomlplusplus-dev)
-# summary.json (common/run_folder.cpp), `snakebot status --json` (app/cmd_status.cpp) and the
+# summary.json (common/run/run_folder.cpp), `snakebot status --json` (app/cmd_status.cpp) and the
 # replay page's data (report/replay_page.cpp).
 snakebot_require(nlohmann_json "nlohmann-json 3.10 or later (header-only)" nlohmann-json3-dev 3.10)
 

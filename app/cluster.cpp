@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-#include "common/errors.hpp"
-#include "common/mpi_transport.hpp"
+#include "common/base/errors.hpp"
+#include "common/cluster/mpi_transport.hpp"
 #include "worker/trial_service.hpp"
 
 namespace snakebot::app {

@@ -5,11 +5,11 @@
 
 #include <functional>
 
-#include "common/batch_evaluator.hpp"
-#include "common/dispatch.hpp"
-#include "common/genome_rules.hpp"
-#include "common/mpi_env.hpp"
-#include "common/sim_def.hpp"
+#include "common/cluster/dispatch.hpp"
+#include "common/cluster/mpi_env.hpp"
+#include "common/genome/genome_rules.hpp"
+#include "common/trial/batch_evaluator.hpp"
+#include "common/trial/sim_def.hpp"
 #include "master/run_config.hpp"
 
 namespace snakebot::app {

@@ -14,16 +14,16 @@
 #include "app/cli_checks.hpp"
 #include "app/cluster.hpp"
 #include "app/commands.hpp"
-#include "common/errors.hpp"
-#include "common/experiment_folder.hpp"
-#include "common/mpi_env.hpp"
-#include "common/run_folder.hpp"
+#include "common/base/errors.hpp"
+#include "common/cluster/mpi_env.hpp"
+#include "common/run/experiment_folder.hpp"
+#include "common/run/run_folder.hpp"
 #include "master/experiment.hpp"
 #include "report/report.hpp"
-#include "report/simulate_extras.hpp"
 #include "report/run_report.hpp"
 #include "report/run_trials.hpp"
 #include "report/served_evaluator.hpp"
+#include "report/simulate_extras.hpp"
 
 namespace snakebot::app {
 

@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "app/commands.hpp"
-#include "common/config_reader.hpp"
-#include "common/errors.hpp"
-#include "common/genome_xml.hpp"
-#include "common/text_file.hpp"
+#include "common/base/config_reader.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/text_file.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "master/run_config.hpp"
 #include "master/seed_pool.hpp"
 #include "master/seeding.hpp"

@@ -7,8 +7,8 @@
 
 #include "app/commands.hpp"
 #include "app/genome_input.hpp"
-#include "common/genome_xml.hpp"
-#include "common/infix.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/genome/infix.hpp"
 
 namespace snakebot::app {
 

@@ -10,11 +10,11 @@
 #include <string>
 
 #include "app/commands.hpp"
-#include "common/errors.hpp"
-#include "common/experiment_folder.hpp"
-#include "common/genome_xml.hpp"
-#include "common/run_folder.hpp"
-#include "common/run_summary.hpp"
+#include "common/base/errors.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/run/experiment_folder.hpp"
+#include "common/run/run_folder.hpp"
+#include "common/run/run_summary.hpp"
 
 namespace snakebot::app {
 

@@ -5,7 +5,7 @@
 #include <pugixml.hpp>
 
 #include "app/commands.hpp"
-#include "common/mpi_env.hpp"
+#include "common/cluster/mpi_env.hpp"
 #include "worker/ode_handles.hpp"
 
 namespace snakebot::app {

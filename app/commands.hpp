@@ -7,7 +7,7 @@
 #include <functional>
 #include <optional>
 
-#include "common/mpi_env.hpp"
+#include "common/cluster/mpi_env.hpp"
 
 namespace snakebot::app {
 

@@ -2,13 +2,13 @@
 
 #include <filesystem>
 
-#include "common/best_files.hpp"
-#include "common/config_reader.hpp"
-#include "common/errors.hpp"
-#include "common/experiment_folder.hpp"
-#include "common/parse_number.hpp"
-#include "common/run_folder.hpp"
-#include "common/text_file.hpp"
+#include "common/base/config_reader.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/parse_number.hpp"
+#include "common/base/text_file.hpp"
+#include "common/run/best_files.hpp"
+#include "common/run/experiment_folder.hpp"
+#include "common/run/run_folder.hpp"
 
 namespace snakebot::app {
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "common/genome_rules.hpp"
-#include "common/genome_xml.hpp"
-#include "common/hall_of_fame.hpp"
+#include "common/genome/genome_rules.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/run/hall_of_fame.hpp"
 
 namespace snakebot::app {
 
@@ -27,7 +27,7 @@ struct GenomeFile {
 };
 
 // Reads `path` of any of the three kinds: genomes and pools under `rules`, a hall of fame as
-// common/run_folder.hpp reads it. InputError naming the file and line; for a run or experiment
+// common/run/run_folder.hpp reads it. InputError naming the file and line; for a run or experiment
 // folder, or a TOML config, given instead, saying what to give: `run_does` is what the command's
 // --run DIR does ("" for a command without --run and --config).
 GenomeFile read_genome_input(const std::string& path, const GenomeRules& rules,

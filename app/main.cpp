@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "app/commands.hpp"
-#include "common/errors.hpp"
-#include "common/suggest.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/suggest.hpp"
 
 namespace {
 
@@ -113,7 +113,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "snakebot: error: %s\n", line.c_str());
     return static_cast<int>(ExitCode::BadInput);
   }
-  // Every error is caught once, here, and becomes a message and an exit code (common/errors.hpp).
+  // Every error is caught once, here, and becomes a message and an exit code
+  // (common/base/errors.hpp).
   try {
     return run ? run() : 0;
   } catch (...) {

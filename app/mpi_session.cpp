@@ -2,7 +2,7 @@
 #include <string>
 
 #include "app/commands.hpp"
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 
 namespace snakebot::app {
 

@@ -3,12 +3,12 @@
 #include <filesystem>
 
 #include "app/cli_checks.hpp"
-#include "common/config_reader.hpp"
-#include "common/effective_config.hpp"
-#include "common/errors.hpp"
-#include "common/fitness_aggregate.hpp"
-#include "common/parse_number.hpp"
-#include "common/run_folder.hpp"
+#include "common/base/config_reader.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/parse_number.hpp"
+#include "common/run/effective_config.hpp"
+#include "common/run/run_folder.hpp"
+#include "common/trial/fitness_aggregate.hpp"
 #include "report/run_trials.hpp"
 
 namespace snakebot::app {

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <string>
 
-#include "common/fitness_aggregate.hpp"
-#include "common/sim_def.hpp"
-#include "common/trial_types.hpp"
+#include "common/trial/fitness_aggregate.hpp"
+#include "common/trial/sim_def.hpp"
+#include "common/trial/trial_types.hpp"
 #include "report/best_rerun.hpp"
 
 namespace snakebot::app {

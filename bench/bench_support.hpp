@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include "common/genome.hpp"
-#include "common/genome_xml.hpp"
+#include "common/genome/genome.hpp"
+#include "common/genome/genome_xml.hpp"
 
 namespace snakebot::bench {
 

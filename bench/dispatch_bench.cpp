@@ -19,10 +19,10 @@
 #include <vector>
 
 #include "bench/bench_support.hpp"
-#include "common/dispatch.hpp"
-#include "common/mpi_env.hpp"
-#include "common/mpi_transport.hpp"
-#include "common/process_usage.hpp"
+#include "common/base/process_usage.hpp"
+#include "common/cluster/dispatch.hpp"
+#include "common/cluster/mpi_env.hpp"
+#include "common/cluster/mpi_transport.hpp"
 #include "worker/serve.hpp"
 
 namespace {

@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "common/genome.hpp"
-#include "common/genome_xml.hpp"
-#include "common/sim_def.hpp"
-#include "common/stage.hpp"
+#include "common/genome/genome.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/genome/stage.hpp"
+#include "common/trial/sim_def.hpp"
 #include "master/gp_def.hpp"
 #include "master/initialisation.hpp"
 #include "worker/ode_handles.hpp"

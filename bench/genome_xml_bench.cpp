@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "common/genome_rules.hpp"
-#include "common/genome_xml.hpp"
-#include "common/infix.hpp"
-#include "common/random.hpp"
+#include "common/base/random.hpp"
+#include "common/genome/genome_rules.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/genome/infix.hpp"
 
 namespace {
 

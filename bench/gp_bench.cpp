@@ -10,7 +10,7 @@
 #include <numbers>
 #include <vector>
 
-#include "common/tree_eval.hpp"
+#include "common/genome/tree_eval.hpp"
 #include "master/breeding.hpp"
 #include "master/gp_def.hpp"
 #include "master/initialisation.hpp"

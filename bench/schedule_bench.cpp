@@ -1,7 +1,7 @@
 // How well a generation's trials fill the workers: measured trial times (bench/data/
 // trial-times.csv, CPU ms, the mean of its two runs) replayed through a model of the dispatcher
-// (common/dispatch.hpp's rules: JobAhead None or UntilTail, a master round trip per job sent to a
-// worker with nothing queued, a smaller gap behind a queued job) for 3 (the shipped Slurm
+// (common/cluster/dispatch.hpp's rules: JobAhead None or UntilTail, a master round trip per job
+// sent to a worker with nothing queued, a smaller gap behind a queued job) for 3 (the shipped Slurm
 // layout), 16, 64 and 128 workers, each generation 170 of a population's 200 trials (the paper's
 // 0.85 simulated per evaluation), the jobs in job order, in the master's order (master/
 // trial_order.hpp's longest_first of predicted_trial_cost_ms, the same code) or in the oracle's

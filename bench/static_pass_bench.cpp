@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "bench/bench_support.hpp"
-#include "common/genome.hpp"
-#include "common/sim_def.hpp"
+#include "common/genome/genome.hpp"
+#include "common/trial/sim_def.hpp"
 #include "worker/ode_handles.hpp"
 #include "worker/trial.hpp"
 

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "common/evolution_trials.hpp"
-#include "common/genome_key.hpp"
-#include "common/genome_xml.hpp"
+#include "common/genome/genome_key.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/trial/evolution_trials.hpp"
 #include "master/run_config.hpp"
 #include "master/seed_pool.hpp"
 #include "master/seeding.hpp"

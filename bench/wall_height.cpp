@@ -21,11 +21,11 @@
 #include <utility>
 #include <vector>
 
-#include "common/config_reader.hpp"
-#include "common/errors.hpp"
-#include "common/genome_xml.hpp"
-#include "common/parse_number.hpp"
-#include "common/sim_def.hpp"
+#include "common/base/config_reader.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/parse_number.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/trial/sim_def.hpp"
 #include "master/gp_def.hpp"
 #include "master/initialisation.hpp"
 #include "worker/ode_handles.hpp"

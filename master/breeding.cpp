@@ -5,8 +5,8 @@
 #include <limits>
 #include <string>
 
-#include "common/errors.hpp"
-#include "common/random.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/random.hpp"
 #include "master/selection.hpp"
 #include "master/variation.hpp"
 

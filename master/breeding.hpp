@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/genome.hpp"
-#include "common/stage.hpp"
+#include "common/genome/genome.hpp"
+#include "common/genome/stage.hpp"
 #include "master/gp_def.hpp"
 
 namespace snakebot {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "common/genome_xml.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "master/trial_order.hpp"
 
 namespace snakebot {

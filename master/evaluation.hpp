@@ -10,12 +10,12 @@
 #include <string>
 #include <vector>
 
-#include "common/batch_evaluator.hpp"
-#include "common/checkpoint.hpp"
-#include "common/evolution_trials.hpp"
-#include "common/fitness_aggregate.hpp"
-#include "common/genome.hpp"
-#include "common/genome_key.hpp"
+#include "common/genome/genome.hpp"
+#include "common/genome/genome_key.hpp"
+#include "common/run/checkpoint.hpp"
+#include "common/trial/batch_evaluator.hpp"
+#include "common/trial/evolution_trials.hpp"
+#include "common/trial/fitness_aggregate.hpp"
 
 namespace snakebot {
 
@@ -42,8 +42,8 @@ class PopulationEvaluator {
   // run's trials change only forward (stage 1 -> 2, smooth -> rough, or every generation under
   // the "generation" policies) and never come back, so this keeps the cache, and the checkpoint,
   // to what can still be reused without changing any result. Each trial counts its
-  // trial_score() (common/fitness_aggregate.hpp: 0 for an error). Nothing when the evaluator was
-  // stopped.
+  // trial_score() (common/trial/fitness_aggregate.hpp: 0 for an error). Nothing when the evaluator
+  // was stopped.
   std::optional<GenerationScore> evaluate(const std::vector<Genome>& population,
                                           const GenerationTrials& trials);
 

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include "common/batch_evaluator.hpp"
-#include "common/checkpoint.hpp"
+#include "common/run/checkpoint.hpp"
+#include "common/trial/batch_evaluator.hpp"
 #include "master/run_checkpoint.hpp"
 #include "master/run_config.hpp"
 

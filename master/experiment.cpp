@@ -6,12 +6,12 @@
 #include <map>
 #include <sstream>
 
-#include "common/config_reader.hpp"
-#include "common/errors.hpp"
-#include "common/experiment_folder.hpp"
-#include "common/random.hpp"
-#include "common/run_folder.hpp"
-#include "common/suggest.hpp"
+#include "common/base/config_reader.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/random.hpp"
+#include "common/base/suggest.hpp"
+#include "common/run/experiment_folder.hpp"
+#include "common/run/run_folder.hpp"
 #include "master/stage_policy.hpp"
 
 namespace snakebot {

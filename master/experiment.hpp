@@ -1,7 +1,7 @@
 // An experiment's design: every (arm, run) pair (an arm: an approach plus overrides), each a run
 // folder of its own, with run seeds derived from one experiment seed. Read from an experiment TOML
 // file (configs/paper.toml, configs/laptop.toml). What an experiment folder holds on disk is
-// common/run_folder.hpp's ExperimentFolder.
+// common/run/run_folder.hpp's ExperimentFolder.
 #pragma once
 
 #include <cstdint>

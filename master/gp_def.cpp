@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "common/name_table.hpp"
-#include "common/parse_number.hpp"
+#include "common/base/name_table.hpp"
+#include "common/base/parse_number.hpp"
 
 namespace snakebot {
 

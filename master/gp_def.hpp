@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string_view>
 
-#include "common/config_reader.hpp"
-#include "common/genome.hpp"
+#include "common/base/config_reader.hpp"
+#include "common/genome/genome.hpp"
 
 namespace snakebot {
 

@@ -4,9 +4,9 @@
 
 #include <cstddef>
 
-#include "common/genome.hpp"
-#include "common/random.hpp"
-#include "common/stage.hpp"
+#include "common/base/random.hpp"
+#include "common/genome/genome.hpp"
+#include "common/genome/stage.hpp"
 #include "master/gp_def.hpp"
 
 namespace snakebot {

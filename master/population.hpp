@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "common/genome.hpp"
+#include "common/genome/genome.hpp"
 
 namespace snakebot {
 

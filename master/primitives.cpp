@@ -1,6 +1,6 @@
 #include "master/primitives.hpp"
 
-#include "common/genome_rules.hpp"
+#include "common/genome/genome_rules.hpp"
 
 #include <array>
 #include <cmath>
@@ -44,7 +44,7 @@ bool allowed(Symbol s, TreeRole role, Sensing sensing) {
 }
 
 std::string violation(const Genome& g, Sensing sensing, const TreeLimits& limits) {
-  // One grammar for the whole project: the reader's (common/genome_rules.hpp).
+  // One grammar for the whole project: the reader's (common/genome/genome_rules.hpp).
   return check_genome(g, GenomeRules{sensing, limits}).value_or("");
 }
 

@@ -5,7 +5,7 @@
 #include <span>
 #include <string>
 
-#include "common/genome.hpp"
+#include "common/genome/genome.hpp"
 
 namespace snakebot {
 
@@ -21,7 +21,7 @@ bool allowed(Symbol s, TreeRole role, Sensing sensing);
 
 // Why the genome breaks the typing rules or the limits ("" if it respects them): a malformed
 // tree, a symbol not allowed in its tree, a non-finite constant, a tree too deep or too large.
-// The same check as the XML reader's, check_genome() in common/genome_rules.hpp.
+// The same check as the XML reader's, check_genome() in common/genome/genome_rules.hpp.
 std::string violation(const Genome& g, Sensing sensing, const TreeLimits& limits);
 
 }  // namespace snakebot

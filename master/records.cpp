@@ -8,12 +8,12 @@
 #include <filesystem>
 #include <set>
 
-#include "common/best_files.hpp"
-#include "common/evolution_trials.hpp"
-#include "common/genome_key.hpp"
-#include "common/genome_xml.hpp"
-#include "common/run_summary.hpp"
-#include "common/stats_csv.hpp"
+#include "common/genome/genome_key.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/run/best_files.hpp"
+#include "common/run/run_summary.hpp"
+#include "common/run/stats_csv.hpp"
+#include "common/trial/evolution_trials.hpp"
 #include "master/population.hpp"
 #include "master/selection.hpp"
 

@@ -1,7 +1,7 @@
 // What a run records about itself as it goes: the log (console and DIR/log.txt), a stats.csv row
 // per generation, best.xml when the best improves, hall_of_fame.xml when it changes, and
 // summary.json's content. The files' forms
-// are common/run_folder.hpp's; this decides what goes into them.
+// are common/run/run_folder.hpp's; this decides what goes into them.
 #pragma once
 
 #include <cstdint>
@@ -12,11 +12,11 @@
 
 #include <spdlog/logger.h>
 
-#include "common/batch_evaluator.hpp"
-#include "common/checkpoint.hpp"
-#include "common/run_summary.hpp"
-#include "common/sample_summary.hpp"
-#include "common/stats_csv.hpp"
+#include "common/base/sample_summary.hpp"
+#include "common/run/checkpoint.hpp"
+#include "common/run/run_summary.hpp"
+#include "common/run/stats_csv.hpp"
+#include "common/trial/batch_evaluator.hpp"
 #include "master/run_config.hpp"
 
 namespace snakebot {

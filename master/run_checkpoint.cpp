@@ -6,15 +6,15 @@
 #include <map>
 #include <set>
 
-#include "common/config_reader.hpp"
-#include "common/effective_config.hpp"
-#include "common/errors.hpp"
-#include "common/genome_key.hpp"
-#include "common/genome_rules.hpp"
-#include "common/genome_xml.hpp"
-#include "common/parse_number.hpp"
-#include "common/stats_csv.hpp"
-#include "common/text_file.hpp"
+#include "common/base/config_reader.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/parse_number.hpp"
+#include "common/base/text_file.hpp"
+#include "common/genome/genome_key.hpp"
+#include "common/genome/genome_rules.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/run/effective_config.hpp"
+#include "common/run/stats_csv.hpp"
 #include "master/stage_policy.hpp"
 
 namespace snakebot {

@@ -1,15 +1,15 @@
 // A run's checkpoints as the generation loop sees them: written after every generation (and at
 // the end), the last one written remembered for the stop message, and read back for --resume
 // with the refusal of a config that would change the evolution. The file format is
-// common/checkpoint.hpp's.
+// common/run/checkpoint.hpp's.
 #pragma once
 
 #include <cstdint>
 #include <optional>
 #include <string>
 
-#include "common/checkpoint.hpp"
-#include "common/stage.hpp"
+#include "common/genome/stage.hpp"
+#include "common/run/checkpoint.hpp"
 #include "master/run_config.hpp"
 
 namespace snakebot {

@@ -5,13 +5,13 @@
 #include <map>
 #include <sstream>
 
-#include "common/config_reader.hpp"
-#include "common/effective_config.hpp"
-#include "common/errors.hpp"
-#include "common/hall_of_fame.hpp"
-#include "common/name_table.hpp"
-#include "common/parse_number.hpp"
-#include "common/text_file.hpp"
+#include "common/base/config_reader.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/name_table.hpp"
+#include "common/base/parse_number.hpp"
+#include "common/base/text_file.hpp"
+#include "common/run/effective_config.hpp"
+#include "common/run/hall_of_fame.hpp"
 
 namespace snakebot {
 

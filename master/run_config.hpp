@@ -8,10 +8,10 @@
 
 #include <toml++/toml.h>
 
-#include "common/dispatch.hpp"
-#include "common/evolution_trials.hpp"
-#include "common/fitness_config.hpp"
-#include "common/sim_def.hpp"
+#include "common/cluster/dispatch.hpp"
+#include "common/trial/evolution_trials.hpp"
+#include "common/trial/fitness_config.hpp"
+#include "common/trial/sim_def.hpp"
 #include "master/gp_def.hpp"
 #include "master/seeding.hpp"
 
@@ -32,7 +32,8 @@ enum class PoolSource : std::uint8_t {
                    // rule before issue 21; a run folder written before it reads as this)
 };
 
-// The [fitness] keys are the base's (common/fitness_config.hpp: the reader the report shares).
+// The [fitness] keys are the base's (common/trial/fitness_config.hpp: the reader the report
+// shares).
 struct RunConfig : FitnessConfig {
   // [run]
   Approach approach = Approach::Gt;

@@ -1,7 +1,7 @@
 #include "master/seed_pool.hpp"
 
-#include "common/errors.hpp"
-#include "common/genome_xml.hpp"
+#include "common/base/errors.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "master/seeding.hpp"
 
 namespace snakebot {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "common/genome.hpp"
+#include "common/genome/genome.hpp"
 #include "master/gp_def.hpp"
 
 namespace snakebot {

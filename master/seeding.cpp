@@ -1,14 +1,14 @@
 #include "master/seeding.hpp"
 
-#include "common/genome_rules.hpp"
+#include "common/genome/genome_rules.hpp"
 
 #include <algorithm>
 #include <set>
 #include <string>
 
-#include "common/errors.hpp"
-#include "common/genome_key.hpp"
-#include "common/genome_xml.hpp"
+#include "common/base/errors.hpp"
+#include "common/genome/genome_key.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "master/initialisation.hpp"
 #include "master/primitives.hpp"
 #include "master/selection.hpp"

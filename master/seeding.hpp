@@ -9,10 +9,10 @@
 #include <string_view>
 #include <vector>
 
-#include "common/genome.hpp"
-#include "common/name_table.hpp"
-#include "common/random.hpp"
-#include "common/stage.hpp"
+#include "common/base/name_table.hpp"
+#include "common/base/random.hpp"
+#include "common/genome/genome.hpp"
+#include "common/genome/stage.hpp"
 #include "master/gp_def.hpp"
 
 namespace snakebot {

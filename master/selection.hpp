@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "common/random.hpp"
+#include "common/base/random.hpp"
 
 namespace snakebot {
 

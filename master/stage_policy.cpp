@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "common/random.hpp"
+#include "common/base/random.hpp"
 #include "master/seeding.hpp"
 
 namespace snakebot {

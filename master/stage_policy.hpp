@@ -7,11 +7,11 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/evolution_trials.hpp"
-#include "common/genome.hpp"
-#include "common/hall_of_fame.hpp"
-#include "common/stage.hpp"
-#include "common/trial_types.hpp"
+#include "common/genome/genome.hpp"
+#include "common/genome/stage.hpp"
+#include "common/run/hall_of_fame.hpp"
+#include "common/trial/evolution_trials.hpp"
+#include "common/trial/trial_types.hpp"
 #include "master/run_config.hpp"
 
 namespace snakebot {

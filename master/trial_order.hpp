@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "common/genome.hpp"
+#include "common/genome/genome.hpp"
 
 namespace snakebot {
 

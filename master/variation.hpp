@@ -7,8 +7,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "common/genome.hpp"
-#include "common/random.hpp"
+#include "common/base/random.hpp"
+#include "common/genome/genome.hpp"
 #include "master/gp_def.hpp"
 
 namespace snakebot {

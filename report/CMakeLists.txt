@@ -40,6 +40,6 @@ add_custom_command(OUTPUT ${replay_assets}
 
 add_library(snakebot_report STATIC ${SNAKEBOT_REPORT_SOURCES} ${replay_assets})
 # The simulation (worker) re-runs best genomes for Figure 6 and the robustness table.
-target_link_libraries(snakebot_report PUBLIC snakebot_common snakebot_worker
+target_link_libraries(snakebot_report PUBLIC snakebot_run_files snakebot_worker
   PRIVATE nlohmann_json::nlohmann_json)
 snakebot_target_options(snakebot_report)

@@ -2,7 +2,8 @@
 
 #include <utility>
 
-#include "common/infix.hpp"
+#include "common/genome/infix.hpp"
+#include "common/run/best_files.hpp"
 #include "report/eq1.hpp"
 #include "report/gnuplot.hpp"
 

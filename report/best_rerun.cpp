@@ -3,12 +3,12 @@
 #include <cstdio>
 #include <optional>
 
-#include "common/best_files.hpp"
-#include "common/errors.hpp"
-#include "common/fitness_aggregate.hpp"
-#include "common/parse_number.hpp"
-#include "common/run_folder.hpp"
-#include "common/stage.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/parse_number.hpp"
+#include "common/genome/stage.hpp"
+#include "common/run/best_files.hpp"
+#include "common/run/run_folder.hpp"
+#include "common/trial/fitness_aggregate.hpp"
 #include "report/served_evaluator.hpp"
 #include "worker/trial_service.hpp"
 

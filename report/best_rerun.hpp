@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "common/batch_evaluator.hpp"
-#include "common/genome.hpp"
-#include "common/sim_def.hpp"
-#include "common/trial_types.hpp"
+#include "common/genome/genome.hpp"
+#include "common/trial/batch_evaluator.hpp"
+#include "common/trial/sim_def.hpp"
+#include "common/trial/trial_types.hpp"
 #include "report/replay_page.hpp"
 #include "report/run_trials.hpp"
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <optional>
 
-#include "common/genome.hpp"
+#include "common/genome/genome.hpp"
 
 namespace snakebot::report {
 

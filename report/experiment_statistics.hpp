@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/run_folder.hpp"
+#include "common/run/run_folder.hpp"
 #include "report/report_options.hpp"
 #include "report/robustness.hpp"
 #include "report/stats.hpp"

@@ -6,8 +6,8 @@
 
 #include <filesystem>
 
-#include "common/experiment_folder.hpp"
-#include "common/run_folder.hpp"
+#include "common/run/experiment_folder.hpp"
+#include "common/run/run_folder.hpp"
 #include "report/gnuplot.hpp"
 
 namespace snakebot::report {

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "common/run_folder.hpp"
+#include "common/run/run_folder.hpp"
 #include "report/figure5.hpp"
 
 namespace snakebot::report {

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 #include "report/gnuplot.hpp"
 
 namespace snakebot::report {

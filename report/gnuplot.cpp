@@ -6,8 +6,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/errors.hpp"
-#include "common/text_file.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/text_file.hpp"
 #include "report/shell.hpp"
 
 namespace snakebot::report {

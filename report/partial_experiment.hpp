@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/run_folder.hpp"
+#include "common/run/run_folder.hpp"
 #include "report/report_options.hpp"
 
 namespace snakebot::report {

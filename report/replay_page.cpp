@@ -10,7 +10,7 @@
 #include <system_error>
 #include <utility>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 #include "report/replay_assets.hpp"
 #include "worker/controller.hpp"
 #include "worker/trial.hpp"

@@ -9,9 +9,9 @@
 #include <string_view>
 #include <vector>
 
-#include "common/genome.hpp"
-#include "common/sim_def.hpp"
-#include "common/trial_types.hpp"
+#include "common/genome/genome.hpp"
+#include "common/trial/sim_def.hpp"
+#include "common/trial/trial_types.hpp"
 #include "worker/scene.hpp"
 #include "worker/trajectory.hpp"
 

@@ -11,8 +11,8 @@
 #include <filesystem>
 #include <optional>
 
-#include "common/experiment_folder.hpp"
-#include "common/run_folder.hpp"
+#include "common/run/experiment_folder.hpp"
+#include "common/run/run_folder.hpp"
 #include "report/best_genomes.hpp"
 #include "report/experiment_statistics.hpp"
 #include "report/figure5.hpp"

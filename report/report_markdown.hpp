@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "common/run_folder.hpp"
+#include "common/run/run_folder.hpp"
 #include "report/experiment_statistics.hpp"
 #include "report/gnuplot.hpp"
 #include "report/report_extras.hpp"

@@ -5,8 +5,8 @@
 #include <limits>
 #include <map>
 
-#include "common/errors.hpp"
-#include "common/random.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/random.hpp"
 #include "report/served_evaluator.hpp"
 
 namespace snakebot::report {

@@ -7,7 +7,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 #include "report/convergence_plot.hpp"
 
 namespace snakebot::report {

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "common/run_folder.hpp"
+#include "common/run/run_folder.hpp"
 #include "report/gnuplot.hpp"
 
 namespace snakebot::report {

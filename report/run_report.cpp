@@ -3,11 +3,12 @@
 #include <cinttypes>
 #include <cstdio>
 
-#include "common/errors.hpp"
-#include "common/parse_number.hpp"
-#include "common/batch_evaluator.hpp"
-#include "common/run_folder.hpp"
-#include "common/run_summary.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/parse_number.hpp"
+#include "common/run/best_files.hpp"
+#include "common/run/run_folder.hpp"
+#include "common/run/run_summary.hpp"
+#include "common/trial/batch_evaluator.hpp"
 #include "report/figure6.hpp"
 #include "report/figure6_panels.hpp"
 #include "report/gnuplot.hpp"

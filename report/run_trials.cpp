@@ -4,13 +4,13 @@
 #include <cstdint>
 #include <filesystem>
 
-#include "common/best_files.hpp"
-#include "common/config_reader.hpp"
-#include "common/effective_config.hpp"
-#include "common/errors.hpp"
-#include "common/evolution_trials.hpp"
-#include "common/fitness_config.hpp"
-#include "common/stats_csv.hpp"
+#include "common/base/config_reader.hpp"
+#include "common/base/errors.hpp"
+#include "common/run/best_files.hpp"
+#include "common/run/effective_config.hpp"
+#include "common/run/stats_csv.hpp"
+#include "common/trial/evolution_trials.hpp"
+#include "common/trial/fitness_config.hpp"
 
 namespace snakebot::report {
 

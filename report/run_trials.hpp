@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "common/experiment_folder.hpp"
-#include "common/fitness_aggregate.hpp"
-#include "common/genome_rules.hpp"
-#include "common/run_folder.hpp"
-#include "common/sim_def.hpp"
-#include "common/trial_types.hpp"
+#include "common/genome/genome_rules.hpp"
+#include "common/run/experiment_folder.hpp"
+#include "common/run/run_folder.hpp"
+#include "common/trial/fitness_aggregate.hpp"
+#include "common/trial/sim_def.hpp"
+#include "common/trial/trial_types.hpp"
 #include "report/robustness.hpp"
 
 namespace snakebot::report {

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <utility>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 #include "report/run_trials.hpp"
 #include "worker/trial_service.hpp"
 

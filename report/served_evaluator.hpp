@@ -9,8 +9,8 @@
 #include <memory>
 #include <vector>
 
-#include "common/batch_evaluator.hpp"
-#include "common/sim_def.hpp"
+#include "common/trial/batch_evaluator.hpp"
+#include "common/trial/sim_def.hpp"
 #include "report/progress.hpp"
 
 namespace snakebot::report {

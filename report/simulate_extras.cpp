@@ -9,8 +9,8 @@
 #include <utility>
 #include <vector>
 
-#include "common/errors.hpp"
-#include "common/run_folder.hpp"
+#include "common/base/errors.hpp"
+#include "common/run/run_folder.hpp"
 #include "report/robustness.hpp"
 #include "report/run_trials.hpp"
 #include "worker/trial_service.hpp"

@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <filesystem>
 
-#include "common/batch_evaluator.hpp"
-#include "common/experiment_folder.hpp"
+#include "common/run/experiment_folder.hpp"
+#include "common/trial/batch_evaluator.hpp"
 #include "report/best_rerun.hpp"
 #include "report/figure6_panels.hpp"
 #include "report/gnuplot.hpp"

@@ -5,7 +5,7 @@
 #include <limits>
 #include <numeric>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 
 namespace snakebot::report {
 

@@ -6,7 +6,7 @@
 #include <span>
 #include <vector>
 
-#include "common/sample_summary.hpp"
+#include "common/base/sample_summary.hpp"
 
 namespace snakebot::report {
 

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <system_error>
 
-#include "common/errors.hpp"
-#include "common/text_file.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/text_file.hpp"
 #include "report/gnuplot.hpp"
 #include "report/shell.hpp"
 

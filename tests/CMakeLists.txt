@@ -1,4 +1,4 @@
-# Tests mirror the sources: tests/common/genome_test.cpp <-> common/genome.cpp. One GoogleTest
+# Tests mirror the sources: tests/common/genome/genome_test.cpp <-> common/genome/genome.cpp. One GoogleTest
 # executable per library, discovered through CTest; tests needing several ranks run through
 # ${MPIEXEC_EXECUTABLE} with a fixed rank count.
 find_package(GTest REQUIRED)
@@ -19,7 +19,7 @@ else()
 endif()
 
 function(snakebot_add_unit_tests name dir)
-  file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
+  file(GLOB_RECURSE srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/*.cpp)
   add_executable(${name} ${srcs})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main GTest::gmock)
   target_compile_definitions(${name} PRIVATE

@@ -11,8 +11,8 @@
 #include <array>
 #include <cstdint>
 
-#include "common/genome.hpp"
-#include "common/sim_def.hpp"
+#include "common/genome/genome.hpp"
+#include "common/trial/sim_def.hpp"
 #include "worker/world.hpp"
 
 namespace snakebot {

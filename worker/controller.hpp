@@ -8,9 +8,9 @@
 //   then the desired angle moves toward it by at most desired_max_rate_rad_s x control_step_s.
 #pragma once
 
-#include "common/genome.hpp"
-#include "common/sim_def.hpp"
-#include "common/tree_eval.hpp"
+#include "common/genome/genome.hpp"
+#include "common/genome/tree_eval.hpp"
+#include "common/trial/sim_def.hpp"
 #include "worker/body.hpp"
 
 namespace snakebot {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "common/random.hpp"
+#include "common/base/random.hpp"
 
 namespace snakebot {
 

@@ -5,8 +5,8 @@
 
 #include <vector>
 
-#include "common/sim_def.hpp"
-#include "common/trial_types.hpp"
+#include "common/trial/sim_def.hpp"
+#include "common/trial/trial_types.hpp"
 #include "worker/world.hpp"
 
 namespace snakebot {

@@ -14,8 +14,8 @@
 #include <array>
 #include <cstdint>
 
-#include "common/genome.hpp"
-#include "common/tree_eval.hpp"
+#include "common/genome/genome.hpp"
+#include "common/genome/tree_eval.hpp"
 #include "worker/body.hpp"
 #include "worker/world.hpp"
 

@@ -3,9 +3,9 @@
 #include <deque>
 #include <optional>
 
-#include "common/envelope.hpp"
-#include "common/errors.hpp"
-#include "common/process_usage.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/process_usage.hpp"
+#include "common/cluster/envelope.hpp"
 
 namespace snakebot {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "common/transport.hpp"
+#include "common/cluster/transport.hpp"
 
 namespace snakebot {
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 
 namespace snakebot {
 

@@ -4,7 +4,7 @@
 #include <fstream>
 #include <string>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 
 namespace snakebot {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <utility>
 
-#include "common/random.hpp"
+#include "common/base/random.hpp"
 #include "worker/body.hpp"
 #include "worker/controller.hpp"
 #include "worker/scene.hpp"

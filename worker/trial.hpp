@@ -11,9 +11,9 @@
 
 #include <string>
 
-#include "common/genome.hpp"
-#include "common/sim_def.hpp"
-#include "common/trial_types.hpp"
+#include "common/genome/genome.hpp"
+#include "common/trial/sim_def.hpp"
+#include "common/trial/trial_types.hpp"
 #include "worker/trajectory.hpp"
 #include "worker/world.hpp"
 

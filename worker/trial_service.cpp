@@ -1,9 +1,9 @@
 #include "worker/trial_service.hpp"
 
-#include "common/errors.hpp"
-#include "common/genome_xml.hpp"
-#include "common/protocol.hpp"
-#include "common/stop_signal.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/stop_signal.hpp"
+#include "common/cluster/protocol.hpp"
+#include "common/genome/genome_xml.hpp"
 
 namespace snakebot {
 

@@ -9,10 +9,10 @@
 #include <string_view>
 #include <vector>
 
-#include "common/batch_evaluator.hpp"
-#include "common/genome_rules.hpp"
-#include "common/sim_def.hpp"
-#include "common/transport.hpp"
+#include "common/cluster/transport.hpp"
+#include "common/genome/genome_rules.hpp"
+#include "common/trial/batch_evaluator.hpp"
+#include "common/trial/sim_def.hpp"
 #include "worker/serve.hpp"
 #include "worker/trial.hpp"
 

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/sim_def.hpp"
+#include "common/trial/sim_def.hpp"
 #include "worker/ode_handles.hpp"
 #include "worker/static_grid.hpp"
 

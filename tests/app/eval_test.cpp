@@ -14,10 +14,10 @@
 #include <string>
 #include <vector>
 
-#include "common/best_files.hpp"
-#include "common/genome_xml.hpp"
-#include "common/hall_of_fame.hpp"
-#include "common/run_summary.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/run/best_files.hpp"
+#include "common/run/hall_of_fame.hpp"
+#include "common/run/run_summary.hpp"
 #include "run_helpers.hpp"
 #include "worker/ode_fixture.hpp"
 #include "worker/trial.hpp"

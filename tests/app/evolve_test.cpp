@@ -15,10 +15,10 @@
 #include <optional>
 #include <vector>
 
-#include "common/checkpoint.hpp"
-#include "common/genome_key.hpp"
-#include "common/run_summary.hpp"
-#include "common/stats_csv.hpp"
+#include "common/genome/genome_key.hpp"
+#include "common/run/checkpoint.hpp"
+#include "common/run/run_summary.hpp"
+#include "common/run/stats_csv.hpp"
 #include "run_helpers.hpp"
 
 namespace snakebot::testing {

@@ -20,10 +20,10 @@
 
 #include <unistd.h>
 
-#include "common/checkpoint.hpp"
-#include "common/run_folder.hpp"
-#include "common/run_summary.hpp"
-#include "common/text_file.hpp"
+#include "common/base/text_file.hpp"
+#include "common/run/checkpoint.hpp"
+#include "common/run/run_folder.hpp"
+#include "common/run/run_summary.hpp"
 #include "run_helpers.hpp"
 
 namespace snakebot::testing {

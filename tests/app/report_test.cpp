@@ -13,8 +13,8 @@
 #include <sstream>
 #include <string>
 
-#include "common/parse_number.hpp"
-#include "common/run_summary.hpp"
+#include "common/base/parse_number.hpp"
+#include "common/run/run_summary.hpp"
 #include "run_helpers.hpp"
 
 namespace snakebot::testing {

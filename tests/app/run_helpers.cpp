@@ -19,10 +19,10 @@
 #include <thread>
 #include <vector>
 
-#include "common/checkpoint.hpp"
-#include "common/errors.hpp"
-#include "common/run_summary.hpp"
-#include "common/stats_csv.hpp"
+#include "common/base/errors.hpp"
+#include "common/run/checkpoint.hpp"
+#include "common/run/run_summary.hpp"
+#include "common/run/stats_csv.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace snakebot::testing {

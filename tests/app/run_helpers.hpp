@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "common/run_status.hpp"
+#include "common/run/run_status.hpp"
 #include "support/files.hpp"
 #include "support/run_folder_fixture.hpp"
 #include "support/scratch_dir.hpp"

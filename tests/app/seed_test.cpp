@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "common/checkpoint.hpp"
-#include "common/genome_xml.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/run/checkpoint.hpp"
 #include "run_helpers.hpp"
 
 namespace snakebot::testing {

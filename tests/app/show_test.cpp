@@ -6,8 +6,8 @@
 #include <fstream>
 #include <string>
 
-#include "common/genome_xml.hpp"
-#include "common/hall_of_fame.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/run/hall_of_fame.hpp"
 #include "run_helpers.hpp"
 
 namespace snakebot::testing {
@@ -143,4 +143,4 @@ TEST(ShowCommand, PrintsWhatAHallOfFameRecordsOfEachGenome) {
 }
 
 }  // namespace
-}  // namespace testing
+}  // namespace snakebot::testing

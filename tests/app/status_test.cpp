@@ -6,10 +6,10 @@
 #include <filesystem>
 #include <string>
 
-#include "common/effective_config.hpp"
-#include "common/experiment_folder.hpp"
-#include "common/run_folder.hpp"
-#include "common/run_summary.hpp"
+#include "common/run/effective_config.hpp"
+#include "common/run/experiment_folder.hpp"
+#include "common/run/run_folder.hpp"
+#include "common/run/run_summary.hpp"
 #include "run_helpers.hpp"
 
 namespace snakebot::testing {

@@ -9,13 +9,13 @@ endif()
 set(SNAKEBOT_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
   -fno-omit-frame-pointer -g)
 add_executable(genome_reader_fuzz genome_reader_fuzz.cpp
-  ${PROJECT_SOURCE_DIR}/common/genome_xml.cpp
-  ${PROJECT_SOURCE_DIR}/common/genome_rules.cpp
-  ${PROJECT_SOURCE_DIR}/common/genome.cpp
-  ${PROJECT_SOURCE_DIR}/common/errors.cpp
-  ${PROJECT_SOURCE_DIR}/common/infix.cpp
-  ${PROJECT_SOURCE_DIR}/common/text_file.cpp
-  ${PROJECT_SOURCE_DIR}/common/tree_eval.cpp)
+  ${PROJECT_SOURCE_DIR}/common/genome/genome_xml.cpp
+  ${PROJECT_SOURCE_DIR}/common/genome/genome_rules.cpp
+  ${PROJECT_SOURCE_DIR}/common/genome/genome.cpp
+  ${PROJECT_SOURCE_DIR}/common/base/errors.cpp
+  ${PROJECT_SOURCE_DIR}/common/genome/infix.cpp
+  ${PROJECT_SOURCE_DIR}/common/base/text_file.cpp
+  ${PROJECT_SOURCE_DIR}/common/genome/tree_eval.cpp)
 target_include_directories(genome_reader_fuzz PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(genome_reader_fuzz PRIVATE pugixml::pugixml Eigen3::Eigen)
 target_compile_options(genome_reader_fuzz PRIVATE ${SNAKEBOT_FUZZ_FLAGS})

@@ -9,10 +9,10 @@
 #include <cstring>
 #include <string_view>
 
-#include "common/errors.hpp"
-#include "common/genome_xml.hpp"
-#include "common/infix.hpp"
-#include "common/tree_eval.hpp"
+#include "common/base/errors.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/genome/infix.hpp"
+#include "common/genome/tree_eval.hpp"
 
 namespace {
 

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 #include "master/initialisation.hpp"
 #include "master/primitives.hpp"
 #include "master/seeding.hpp"

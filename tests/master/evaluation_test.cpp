@@ -11,8 +11,8 @@
 #include <limits>
 #include <map>
 
-#include "common/genome_key.hpp"
-#include "common/genome_xml.hpp"
+#include "common/genome/genome_key.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "master/seeding.hpp"
 #include "master/trial_order.hpp"
 

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 #include "support/files.hpp"
 #include "support/scratch_dir.hpp"
 

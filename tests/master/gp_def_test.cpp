@@ -5,7 +5,7 @@
 
 #include <functional>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 
 namespace snakebot {
 namespace {

@@ -11,8 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "common/evolution_trials.hpp"
-#include "common/hall_of_fame.hpp"
+#include "common/genome/genome_rules.hpp"
+#include "common/run/best_files.hpp"
+#include "common/run/hall_of_fame.hpp"
+#include "common/trial/evolution_trials.hpp"
 #include "master/population.hpp"
 #include "support/files.hpp"
 #include "support/scratch_dir.hpp"

@@ -13,10 +13,10 @@
 #include <functional>
 #include <limits>
 
-#include "common/config_reader.hpp"
-#include "common/errors.hpp"
-#include "common/genome_key.hpp"
-#include "common/genome_xml.hpp"
+#include "common/base/config_reader.hpp"
+#include "common/base/errors.hpp"
+#include "common/genome/genome_key.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "master/evolution.hpp"
 #include "support/input_error.hpp"
 #include "support/scratch_dir.hpp"

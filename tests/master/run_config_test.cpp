@@ -9,8 +9,8 @@
 #include <filesystem>
 #include <string>
 
-#include "common/config_reader.hpp"
-#include "common/errors.hpp"
+#include "common/base/config_reader.hpp"
+#include "common/base/errors.hpp"
 #include "support/files.hpp"
 #include "support/input_error.hpp"
 #include "support/scratch_dir.hpp"

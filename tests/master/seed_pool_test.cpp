@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "common/genome_xml.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "support/input_error.hpp"
 
 namespace snakebot {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <set>
 
-#include "common/errors.hpp"
-#include "common/tree_eval.hpp"
+#include "common/base/errors.hpp"
+#include "common/genome/tree_eval.hpp"
 #include "master/initialisation.hpp"
 #include "master/primitives.hpp"
 

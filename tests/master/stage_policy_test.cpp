@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 
-#include "common/config_reader.hpp"
+#include "common/base/config_reader.hpp"
 #include "master/seeding.hpp"
 
 namespace snakebot {

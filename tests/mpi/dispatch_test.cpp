@@ -1,15 +1,16 @@
 // Under mpirun -n 2 and -n 4: rank 0 dispatches batches of jobs to the workers; replies must
 // come back in request order whatever the arrival order (workers take different times), over MPI
-// itself (tests/common/dispatch_test.cpp tests the same dispatcher over an in-memory transport).
+// itself (tests/common/cluster/dispatch_test.cpp tests the same dispatcher over an in-memory
+// transport).
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <string>
 #include <thread>
 
-#include "common/dispatch.hpp"
-#include "common/mpi_transport.hpp"
-#include "common/stop_signal.hpp"
+#include "common/base/stop_signal.hpp"
+#include "common/cluster/dispatch.hpp"
+#include "common/cluster/mpi_transport.hpp"
 #include "mpi/mpi_main.hpp"
 #include "worker/serve.hpp"
 

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "common/mpi_env.hpp"
+#include "common/cluster/mpi_env.hpp"
 
 namespace snakebot::testing {
 inline MpiEnvironment* g_mpi = nullptr;

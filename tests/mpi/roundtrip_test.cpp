@@ -7,8 +7,8 @@
 #include <string>
 #include <thread>
 
-#include "common/mpi_env.hpp"
-#include "common/mpi_transport.hpp"
+#include "common/cluster/mpi_env.hpp"
+#include "common/cluster/mpi_transport.hpp"
 #include "mpi/mpi_main.hpp"
 
 namespace {

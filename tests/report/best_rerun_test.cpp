@@ -1,9 +1,9 @@
 // A run's best genome re-run in the trials that scored it, through the evaluator it is given, and
 // the replay page of one of them.
-#include "support/scratch_dir.hpp"
 #include "report/best_rerun.hpp"
 #include "support/files.hpp"
 #include "support/run_folder_fixture.hpp"
+#include "support/scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,14 +14,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/effective_config.hpp"
-#include "common/errors.hpp"
-#include "common/evolution_trials.hpp"
-#include "common/experiment_folder.hpp"
-#include "common/genome_xml.hpp"
-#include "common/run_folder.hpp"
-#include "common/run_summary.hpp"
-#include "common/stats_csv.hpp"
+#include "common/base/errors.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/run/effective_config.hpp"
+#include "common/run/experiment_folder.hpp"
+#include "common/run/run_folder.hpp"
+#include "common/run/run_summary.hpp"
+#include "common/run/stats_csv.hpp"
+#include "common/trial/evolution_trials.hpp"
 #include "report/served_evaluator.hpp"
 #include "worker/trial.hpp"
 #include "worker/trial_service.hpp"

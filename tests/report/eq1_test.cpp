@@ -6,8 +6,8 @@
 #include <numbers>
 #include <vector>
 
-#include "common/infix.hpp"
-#include "common/tree_eval.hpp"
+#include "common/genome/infix.hpp"
+#include "common/genome/tree_eval.hpp"
 
 namespace snakebot::report {
 namespace {

@@ -3,10 +3,10 @@
 // without an empty cell; against generations (integer ticks) or evaluations; the line at the
 // threshold, where rough terrain switched on, a visible point for a stage of one generation, a
 // legend of what is drawn, PNG and PDF (or SVG).
-#include "support/scratch_dir.hpp"
 #include "report/figure5.hpp"
 #include "support/files.hpp"
 #include "support/run_folder_fixture.hpp"
+#include "support/scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,11 +15,11 @@
 #include <string>
 #include <vector>
 
-#include "common/errors.hpp"
-#include "common/experiment_folder.hpp"
-#include "common/run_folder.hpp"
-#include "common/run_summary.hpp"
-#include "common/stats_csv.hpp"
+#include "common/base/errors.hpp"
+#include "common/run/experiment_folder.hpp"
+#include "common/run/run_folder.hpp"
+#include "common/run/run_summary.hpp"
+#include "common/run/stats_csv.hpp"
 
 namespace snakebot::report {
 namespace {

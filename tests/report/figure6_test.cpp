@@ -16,7 +16,7 @@
 #include <sstream>
 #include <utility>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 #include "support/scratch_dir.hpp"
 
 namespace snakebot::report {

@@ -11,7 +11,7 @@
 #include <optional>
 #include <string>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 #include "report/shell.hpp"
 #include "support/files.hpp"
 #include "support/scratch_dir.hpp"

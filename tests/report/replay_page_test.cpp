@@ -11,8 +11,8 @@
 #include <limits>
 #include <string>
 
-#include "common/errors.hpp"
-#include "common/genome_xml.hpp"
+#include "common/base/errors.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "support/files.hpp"
 #include "worker/trial.hpp"
 

@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "common/errors.hpp"
-#include "common/experiment_folder.hpp"
-#include "common/run_folder.hpp"
-#include "common/run_summary.hpp"
-#include "common/stats_csv.hpp"
+#include "common/base/errors.hpp"
+#include "common/run/experiment_folder.hpp"
+#include "common/run/run_folder.hpp"
+#include "common/run/run_summary.hpp"
+#include "common/run/stats_csv.hpp"
 
 namespace snakebot::report {
 namespace {

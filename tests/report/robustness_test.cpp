@@ -1,12 +1,12 @@
 #include "report/robustness.hpp"
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 
 #include <gtest/gtest.h>
 
 #include <set>
 
-#include "common/random.hpp"
+#include "common/base/random.hpp"
 
 namespace snakebot::report {
 namespace {

@@ -1,16 +1,16 @@
 // One run's convergence: a panel per stage with its data file, the lettered titles, where rough
 // terrain switched on, the legend, and an InputError for a run without a generation.
-#include "support/scratch_dir.hpp"
 #include "report/run_convergence.hpp"
 #include "support/files.hpp"
 #include "support/run_folder_fixture.hpp"
+#include "support/scratch_dir.hpp"
 
 #include <gtest/gtest.h>
 
 #include <string>
 #include <vector>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 
 namespace snakebot::report {
 namespace {

@@ -12,14 +12,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "common/effective_config.hpp"
-#include "common/errors.hpp"
-#include "common/evolution_trials.hpp"
-#include "common/experiment_folder.hpp"
-#include "common/genome_xml.hpp"
-#include "common/run_folder.hpp"
-#include "common/run_summary.hpp"
-#include "common/stats_csv.hpp"
+#include "common/base/errors.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/run/effective_config.hpp"
+#include "common/run/experiment_folder.hpp"
+#include "common/run/run_folder.hpp"
+#include "common/run/run_summary.hpp"
+#include "common/run/stats_csv.hpp"
+#include "common/trial/evolution_trials.hpp"
 #include "worker/trial.hpp"
 #include "worker/trial_service.hpp"
 

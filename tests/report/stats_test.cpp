@@ -6,7 +6,7 @@
 #include <optional>
 #include <vector>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 
 namespace snakebot::report {
 namespace {

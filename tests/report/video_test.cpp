@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 
 namespace snakebot::report {
 namespace {

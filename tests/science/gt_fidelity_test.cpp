@@ -11,7 +11,7 @@
 #include <cstdio>
 #include <string>
 
-#include "common/genome_xml.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "master/gp_def.hpp"
 #include "master/seeding.hpp"
 #include "worker/trial.hpp"

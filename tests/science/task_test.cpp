@@ -6,7 +6,7 @@
 
 #include <cstdio>
 
-#include "common/genome_xml.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "worker/trial.hpp"
 
 namespace snakebot {

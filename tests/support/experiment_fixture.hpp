@@ -11,10 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "support/scratch_dir.hpp"
-#include "common/run_folder.hpp"
+#include "common/run/run_folder.hpp"
 #include "report/robustness.hpp"
 #include "support/run_folder_fixture.hpp"
+#include "support/scratch_dir.hpp"
 
 namespace snakebot::testing {
 

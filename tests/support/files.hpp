@@ -5,8 +5,8 @@
 #include <fstream>
 #include <string>
 
-#include "common/errors.hpp"
-#include "common/text_file.hpp"
+#include "common/base/errors.hpp"
+#include "common/base/text_file.hpp"
 
 namespace snakebot::testing {
 

@@ -11,7 +11,7 @@
 #include <mutex>
 #include <vector>
 
-#include "common/transport.hpp"
+#include "common/cluster/transport.hpp"
 
 namespace snakebot::testing {
 

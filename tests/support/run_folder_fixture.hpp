@@ -1,4 +1,4 @@
-// Run folders for tests, written by the real writers (common/run_folder.hpp) with the real
+// Run folders for tests, written by the real writers (common/run/run_folder.hpp) with the real
 // config format (the effective config evolve writes). Needs snakebot_master (the run config).
 #pragma once
 
@@ -7,10 +7,10 @@
 #include <string>
 #include <vector>
 
-#include "common/config_reader.hpp"
-#include "common/effective_config.hpp"
-#include "common/run_summary.hpp"
-#include "common/stats_csv.hpp"
+#include "common/base/config_reader.hpp"
+#include "common/run/effective_config.hpp"
+#include "common/run/run_summary.hpp"
+#include "common/run/stats_csv.hpp"
 #include "master/run_config.hpp"
 
 namespace snakebot::testing {

@@ -8,8 +8,8 @@
 #include <future>
 #include <string>
 
-#include "common/envelope.hpp"
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
+#include "common/cluster/envelope.hpp"
 #include "support/memory_transport.hpp"
 
 namespace snakebot {

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/errors.hpp"
+#include "common/base/errors.hpp"
 #include "ode_fixture.hpp"
 #include "test_genomes.hpp"
 #include "worker/body.hpp"

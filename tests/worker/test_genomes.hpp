@@ -4,8 +4,8 @@
 #include <initializer_list>
 #include <string>
 
-#include "common/genome.hpp"
-#include "common/genome_xml.hpp"
+#include "common/genome/genome.hpp"
+#include "common/genome/genome_xml.hpp"
 
 namespace snakebot::testing {
 

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <string>
 
-#include "common/errors.hpp"
-#include "common/genome_xml.hpp"
+#include "common/base/errors.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "ode_fixture.hpp"
 #include "test_genomes.hpp"
 #include "worker/trial.hpp"

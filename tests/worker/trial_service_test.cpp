@@ -11,10 +11,10 @@
 #include <mutex>
 #include <thread>
 
-#include "common/dispatch.hpp"
-#include "common/genome_xml.hpp"
-#include "common/protocol.hpp"
-#include "common/stop_signal.hpp"
+#include "common/base/stop_signal.hpp"
+#include "common/cluster/dispatch.hpp"
+#include "common/cluster/protocol.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "support/memory_transport.hpp"
 #include "test_genomes.hpp"
 

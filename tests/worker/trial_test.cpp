@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "bench/bench_support.hpp"
-#include "common/config_reader.hpp"
-#include "common/genome_xml.hpp"
+#include "common/base/config_reader.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "ode_fixture.hpp"
 #include "test_genomes.hpp"
 

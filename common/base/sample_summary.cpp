@@ -1,0 +1,34 @@
+#include "common/base/sample_summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace snakebot {
+
+double median_of_sorted(std::span<const double> sorted) {
+  if (sorted.empty()) return 0.0;
+  const std::size_t half = sorted.size() / 2;
+  return sorted.size() % 2 == 1 ? sorted[half] : 0.5 * (sorted[half - 1] + sorted[half]);
+}
+
+SampleSummary summarize(std::span<const double> values) {
+  SampleSummary s;
+  s.n = static_cast<int>(values.size());
+  if (values.empty()) return s;
+  std::vector<double> sorted(values.begin(), values.end());
+  std::sort(sorted.begin(), sorted.end());
+  s.min = sorted.front();
+  s.max = sorted.back();
+  s.mean = std::accumulate(sorted.begin(), sorted.end(), 0.0) / s.n;
+  s.median = median_of_sorted(sorted);
+  if (s.n >= 2) {
+    double squares = 0.0;
+    for (const double v : sorted)
+      squares += (v - s.mean) * (v - s.mean);
+    s.std_dev = std::sqrt(squares / (s.n - 1));
+  }
+  return s;
+}
+
+}  // namespace snakebot
