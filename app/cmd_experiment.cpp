@@ -20,7 +20,7 @@
 #include "common/run/run_summary.hpp"
 #include "master/evolution.hpp"
 #include "master/experiment.hpp"
-#include "master/records.hpp"
+#include "master/run_records.hpp"
 #include "master/stage_policy.hpp"
 
 namespace snakebot::app {

@@ -9,7 +9,7 @@
 
 #include "common/trial/fitness_aggregate.hpp"
 #include "common/trial/sim_def.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_spec.hpp"
 #include "report/best_rerun.hpp"
 
 namespace snakebot::app {

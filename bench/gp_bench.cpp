@@ -14,8 +14,8 @@
 #include "master/breeding.hpp"
 #include "master/gp_def.hpp"
 #include "master/initialisation.hpp"
-#include "master/population.hpp"
 #include "master/seeding.hpp"
+#include "master/shape_statistics.hpp"
 
 using namespace snakebot;
 

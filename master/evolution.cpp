@@ -21,10 +21,10 @@
 #include "common/run/stats_csv.hpp"
 #include "master/breeding.hpp"
 #include "master/evaluation.hpp"
-#include "master/population.hpp"
-#include "master/records.hpp"
+#include "master/run_records.hpp"
 #include "master/seed_pool.hpp"
 #include "master/seeding.hpp"
+#include "master/shape_statistics.hpp"
 #include "master/stage_policy.hpp"
 
 namespace snakebot {
@@ -37,7 +37,7 @@ using Clock = std::chrono::steady_clock;
 
 // One session of a run: the generation loop over the checkpointable state, with the run's parts
 // around it — evaluation (master/evaluation.hpp), the stage and curriculum policy
-// (master/stage_policy.hpp), records (master/records.hpp) and checkpoints
+// (master/stage_policy.hpp), records (master/run_records.hpp) and checkpoints
 // (master/run_checkpoint.hpp).
 class Engine {
  public:

@@ -1,5 +1,5 @@
 // The generation loop of one run: breeding, then evaluation (master/evaluation.hpp), records
-// (master/records.hpp) and a checkpoint (master/run_checkpoint.hpp) after every generation, the
+// (master/run_records.hpp) and a checkpoint (master/run_checkpoint.hpp) after every generation, the
 // stages and the curriculum as master/stage_policy.hpp says, and a graceful stop.
 #pragma once
 

@@ -11,7 +11,7 @@
 #include "common/genome/stage.hpp"
 #include "common/run/hall_of_fame.hpp"
 #include "common/trial/evolution_trials.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_spec.hpp"
 #include "master/run_config.hpp"
 
 namespace snakebot {

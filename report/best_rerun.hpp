@@ -12,7 +12,7 @@
 #include "common/genome/genome.hpp"
 #include "common/trial/batch_evaluator.hpp"
 #include "common/trial/sim_def.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_result.hpp"
 #include "report/replay_page.hpp"
 #include "report/run_trials.hpp"
 

@@ -11,7 +11,8 @@
 
 #include "common/genome/genome.hpp"
 #include "common/trial/sim_def.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_result.hpp"
+#include "common/trial/trial_spec.hpp"
 #include "worker/scene.hpp"
 #include "worker/trajectory.hpp"
 

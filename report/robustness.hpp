@@ -12,7 +12,7 @@
 #include "common/genome/genome.hpp"
 #include "common/trial/batch_evaluator.hpp"
 #include "common/trial/sim_def.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_spec.hpp"
 #include "report/progress.hpp"
 
 namespace snakebot::report {

@@ -12,7 +12,7 @@
 #include "common/run/run_folder.hpp"
 #include "common/trial/fitness_aggregate.hpp"
 #include "common/trial/sim_def.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_spec.hpp"
 #include "report/robustness.hpp"
 
 namespace snakebot::report {

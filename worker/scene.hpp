@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "common/trial/sim_def.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_spec.hpp"
 #include "worker/world.hpp"
 
 namespace snakebot {

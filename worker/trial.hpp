@@ -13,7 +13,8 @@
 
 #include "common/genome/genome.hpp"
 #include "common/trial/sim_def.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_result.hpp"
+#include "common/trial/trial_spec.hpp"
 #include "worker/trajectory.hpp"
 #include "worker/world.hpp"
 

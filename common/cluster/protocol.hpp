@@ -8,7 +8,8 @@
 #include <string_view>
 
 #include "common/trial/batch_evaluator.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_result.hpp"
+#include "common/trial/trial_spec.hpp"
 
 namespace snakebot {
 

@@ -14,7 +14,8 @@
 #include "common/genome/stage.hpp"
 #include "common/run/hall_of_fame.hpp"
 #include "common/run/run_status.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_result.hpp"
+#include "common/trial/trial_spec.hpp"
 
 namespace snakebot {
 

@@ -19,7 +19,7 @@
 #include "common/genome/stage.hpp"
 #include "common/trial/evolution_trials.hpp"
 #include "common/trial/fitness_aggregate.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_spec.hpp"
 
 namespace snakebot {
 

@@ -11,7 +11,7 @@
 #include "common/genome/stage.hpp"
 #include "common/run/run_status.hpp"
 #include "common/run/stats_csv.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_spec.hpp"
 
 namespace snakebot {
 

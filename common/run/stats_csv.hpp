@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "common/genome/stage.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_spec.hpp"
 
 namespace snakebot {
 

@@ -18,7 +18,8 @@
 #include "common/base/process_usage.hpp"
 #include "common/genome/genome.hpp"
 #include "common/trial/sim_def.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_result.hpp"
+#include "common/trial/trial_spec.hpp"
 
 namespace snakebot {
 

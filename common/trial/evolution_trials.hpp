@@ -11,7 +11,7 @@
 
 #include "common/base/name_table.hpp"
 #include "common/genome/stage.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_spec.hpp"
 
 namespace snakebot {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "common/base/name_table.hpp"
-#include "common/trial/trial_types.hpp"
+#include "common/trial/trial_result.hpp"
 
 namespace snakebot {
 

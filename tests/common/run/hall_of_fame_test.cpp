@@ -109,7 +109,7 @@ TEST(HallOfFame, IsTheBruteForceOverEveryEvaluationAndItsBestIsBestXmls) {
     const std::uint32_t size = 1 + static_cast<std::uint32_t>(uniform_index(rng, 6));
     HallOfFame h = hall(size);
     std::vector<Evaluation> all;
-    // best.xml's rule (master/records.cpp): the generation's first best, kept unless beaten.
+    // best.xml's rule (master/run_records.cpp): the generation's first best, kept unless beaten.
     std::optional<Evaluation> best;
     for (std::uint32_t g = 0; g < 8; ++g) {
       std::vector<Genome> population;

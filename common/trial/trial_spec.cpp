@@ -1,11 +1,11 @@
-#include "common/trial/trial_types.hpp"
-
-#include "common/base/name_table.hpp"
+#include "common/trial/trial_spec.hpp"
 
 #include <array>
 #include <cinttypes>
 #include <cstdio>
 #include <utility>
+
+#include "common/base/name_table.hpp"
 
 namespace snakebot {
 
@@ -14,12 +14,6 @@ constexpr std::array<std::pair<std::string_view, SceneKind>, 2> kSceneNames = {
     {{"plain", SceneKind::Plain}, {"corridor", SceneKind::Corridor}}};
 constexpr std::array<std::pair<std::string_view, Terrain>, 2> kTerrainNames = {
     {{"smooth", Terrain::Smooth}, {"rough", Terrain::Rough}}};
-constexpr std::array<std::pair<std::string_view, TrialStatus>, 4> kStatusNames = {
-    {{"ok", TrialStatus::Ok},
-     {"unstable", TrialStatus::Unstable},
-     {"error", TrialStatus::Error},
-     {"escaped", TrialStatus::Escaped}}};
-
 }  // namespace
 
 std::string_view name(SceneKind k) {
@@ -28,17 +22,11 @@ std::string_view name(SceneKind k) {
 std::string_view name(Terrain t) {
   return name_of(kTerrainNames, t);
 }
-std::string_view name(TrialStatus s) {
-  return name_of(kStatusNames, s);
-}
 std::optional<SceneKind> scene_kind_from_name(std::string_view n) {
   return from_name(kSceneNames, n);
 }
 std::optional<Terrain> terrain_from_name(std::string_view n) {
   return from_name(kTerrainNames, n);
-}
-std::optional<TrialStatus> trial_status_from_name(std::string_view n) {
-  return from_name(kStatusNames, n);
 }
 
 std::string scene_text(const SceneSpec& scene) {

@@ -1,5 +1,5 @@
-// What a trial is (scene, map seed, trial seed) and what it returns. Shared by the master, the
-// worker and the wire protocol; the simulation itself lives in worker/.
+// What a trial returns: its fitness, the measures behind it and its status. Shared by the
+// master, the worker and the wire protocol.
 #pragma once
 
 #include <cstdint>
@@ -9,30 +9,11 @@
 
 namespace snakebot {
 
-// The environment of a trial: the open plain of stage 1 or the corridor of stage 2.
-enum class SceneKind : std::uint8_t { Plain, Corridor };
-// Whether the corridor's floor carries the small boxes of rough terrain (ignored on the plain).
-enum class Terrain : std::uint8_t { Smooth, Rough };
 // The outcome class of a trial: Unstable = the physics blew up (fitness 0); Error = the trial
 // could not be run at all (e.g. a malformed genome), also fitness 0; Escaped = a segment left the
 // corridor other than through its exit (over a wall, a tall box or the closed end), fitness 0:
 // the walls are obstacles that cannot be overcome, so getting over one is never rewarded.
 enum class TrialStatus : std::uint8_t { Ok, Unstable, Error, Escaped };
-
-struct SceneSpec {
-  SceneKind kind = SceneKind::Plain;
-  Terrain terrain = Terrain::Smooth;
-  std::uint64_t map_seed = 0;  // places and sizes the rough-terrain boxes
-  bool operator==(const SceneSpec&) const = default;
-};
-
-// A trial is fully defined by (genome, scene, trial seed). The trial seed sets ODE's random
-// generator and the small perturbation of the initial pose.
-struct TrialSpec {
-  SceneSpec scene;
-  std::uint64_t trial_seed = 0;
-  bool operator==(const TrialSpec&) const = default;
-};
 
 struct TrialResult {
   double fitness = 0.0;          // 120 x progress / (start-to-exit distance), >= 0; 0 if not Ok;
@@ -54,16 +35,8 @@ struct TrialResult {
   bool operator==(const TrialResult&) const = default;
 };
 
-// Names used in configs, command lines, JSON and messages ("plain", "corridor", "smooth",
-// "rough", "ok", "unstable", "error", "escaped").
-std::string_view name(SceneKind k);
-std::string_view name(Terrain t);
+// The status's name in JSON, files and messages ("ok", "unstable", "error", "escaped").
 std::string_view name(TrialStatus s);
-std::optional<SceneKind> scene_kind_from_name(std::string_view n);
-std::optional<Terrain> terrain_from_name(std::string_view n);
 std::optional<TrialStatus> trial_status_from_name(std::string_view n);
-
-// "on the plain" or "in the corridor (rough terrain, map seed 1)".
-std::string scene_text(const SceneSpec& scene);
 
 }  // namespace snakebot

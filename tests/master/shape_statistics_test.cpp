@@ -1,4 +1,4 @@
-#include "master/population.hpp"
+#include "master/shape_statistics.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "master/records.hpp"
+#include "master/run_records.hpp"
 
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_sinks.h>
@@ -14,8 +14,8 @@
 #include "common/run/run_summary.hpp"
 #include "common/run/stats_csv.hpp"
 #include "common/trial/evolution_trials.hpp"
-#include "master/population.hpp"
 #include "master/selection.hpp"
+#include "master/shape_statistics.hpp"
 
 namespace snakebot {
 

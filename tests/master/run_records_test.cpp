@@ -1,6 +1,6 @@
-// master/records.cpp: what a run records about itself (the log, stats rows, best.xml, the hall of
-// fame, summary.json's content), on small states built here.
-#include "master/records.hpp"
+// master/run_records.cpp: what a run records about itself (the log, stats rows, best.xml, the hall
+// of fame, summary.json's content), on small states built here.
+#include "master/run_records.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,7 +15,7 @@
 #include "common/run/best_files.hpp"
 #include "common/run/hall_of_fame.hpp"
 #include "common/trial/evolution_trials.hpp"
-#include "master/population.hpp"
+#include "master/shape_statistics.hpp"
 #include "support/files.hpp"
 #include "support/scratch_dir.hpp"
 
