@@ -12,6 +12,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "app/commands.hpp"
 #include "app/genome_input.hpp"
 #include "app/trial_options.hpp"
@@ -66,21 +68,13 @@ void write_trajectory(const std::string& path, const Genome& genome, const SimDe
   recorder.write_csv_file(path);
 }
 
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
-      out += buf;
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
+// The JSON forms keep their keys in the order they are set.
+using Json = nlohmann::ordered_json;
+
+// `j` on one line (nlohmann's compact form; a non-finite double is null, bytes that are not UTF-8
+// become U+FFFD rather than an exception).
+void print_json_line(const Json& j) {
+  std::printf("%s\n", j.dump(-1, ' ', false, Json::error_handler_t::replace).c_str());
 }
 
 // Mean, minimum and sample standard deviation (0 for one trial) of the fitness. The mean is the
@@ -96,52 +90,47 @@ SampleSummary summarise(const std::vector<TrialResult>& results) {
 }
 
 // One trial as a JSON object (docs/manual.md "`snakebot eval`").
-std::string trial_json(const TrialResult& r, std::uint64_t seed) {
-  char buf[1024];
-  std::snprintf(buf, sizeof buf,
-                "{\"trial_seed\": %" PRIu64
-                ", \"fitness\": %.17g, \"progress_m\": %.17g, \"distance_m\": %.17g, "
-                "\"peak_progress_m\": %.17g, \"peak_height_m\": %.17g, \"sensor_activations\": %d, "
-                "\"control_steps\": %d, \"simulated_s\": %.17g, \"status\": \"%s\", "
-                "\"message\": ",
-                seed, r.fitness, r.progress_m, r.distance_m, r.peak_progress_m, r.peak_height_m,
-                r.sensor_activations, r.control_steps, r.simulated_s,
-                std::string(name(r.status)).c_str());
-  char exit[48] = "null";
-  if (r.exit_time_s) std::snprintf(exit, sizeof exit, "%.17g", *r.exit_time_s);
-  // Sized for the longest output: 24 digits of %.17g, 16 of the hash and the keys.
-  char hash[128];
-  std::snprintf(hash, sizeof hash, ", \"exit_time_s\": %s, \"pose_hash\": \"%016" PRIx64 "\"}",
-                exit, r.pose_hash);
-  return buf + json_string(r.message) + hash;
+Json trial_json(const TrialResult& r, std::uint64_t seed) {
+  char hash[24];
+  std::snprintf(hash, sizeof hash, "%016" PRIx64, r.pose_hash);
+  Json j;
+  j["trial_seed"] = seed;
+  j["fitness"] = r.fitness;
+  j["progress_m"] = r.progress_m;
+  j["distance_m"] = r.distance_m;
+  j["peak_progress_m"] = r.peak_progress_m;
+  j["peak_height_m"] = r.peak_height_m;
+  j["sensor_activations"] = r.sensor_activations;
+  j["control_steps"] = r.control_steps;
+  j["simulated_s"] = r.simulated_s;
+  j["status"] = std::string(name(r.status));
+  j["message"] = r.message;
+  j["exit_time_s"] = r.exit_time_s ? Json(*r.exit_time_s) : Json(nullptr);
+  j["pose_hash"] = hash;
+  return j;
 }
 
 // The trials of one genome as a JSON array.
-std::string trials_json(const std::vector<TrialResult>& rs,
-                        const std::vector<std::uint64_t>& seeds) {
-  std::string out = "[";
+Json trials_json(const std::vector<TrialResult>& rs, const std::vector<std::uint64_t>& seeds) {
+  Json out = Json::array();
   for (std::size_t i = 0; i < rs.size(); ++i)
-    out += (i == 0 ? "" : ", ") + trial_json(rs[i], seeds[i]);
-  return out + "]";
+    out.push_back(trial_json(rs[i], seeds[i]));
+  return out;
 }
 
-// "fitness_mean": ..., "fitness_min": ..., "fitness_sd": ... of one genome's trials.
-std::string summary_json(const std::vector<TrialResult>& rs) {
+// "fitness_mean", "fitness_min" and "fitness_sd" of one genome's trials, added to `j`.
+void add_summary_json(Json& j, const std::vector<TrialResult>& rs) {
   const SampleSummary s = summarise(rs);
-  char buf[160];
-  std::snprintf(buf, sizeof buf,
-                "\"fitness_mean\": %.17g, \"fitness_min\": %.17g, \"fitness_sd\": %.17g", s.mean,
-                s.min, s.std_dev);
-  return buf;
+  j["fitness_mean"] = s.mean;
+  j["fitness_min"] = s.min;
+  j["fitness_sd"] = s.std_dev;
 }
 
-// The scene's fields shared by every JSON form.
-std::string scene_json(const SceneSpec& scene) {
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "\"scene\": \"%s\", \"terrain\": \"%s\", \"map_seed\": %" PRIu64,
-                std::string(name(scene.kind)).c_str(), std::string(name(scene.terrain)).c_str(),
-                scene.map_seed);
-  return buf;
+// The scene's fields shared by every JSON form, added to `j`.
+void add_scene_json(Json& j, const SceneSpec& scene) {
+  j["scene"] = std::string(name(scene.kind));
+  j["terrain"] = std::string(name(scene.terrain));
+  j["map_seed"] = scene.map_seed;
 }
 
 // One trial as a line of text.
@@ -159,8 +148,12 @@ void print_trial_line(const TrialResult& r, std::uint64_t seed) {
 
 void print_json(const EvalOptions& o, const SceneSpec& scene, const std::vector<TrialResult>& rs,
                 const std::vector<std::uint64_t>& seeds) {
-  std::printf("{\"genome\": %s, %s, \"trials\": %s, %s}\n", json_string(o.genome_path).c_str(),
-              scene_json(scene).c_str(), trials_json(rs, seeds).c_str(), summary_json(rs).c_str());
+  Json j;
+  j["genome"] = o.genome_path;
+  add_scene_json(j, scene);
+  j["trials"] = trials_json(rs, seeds);
+  add_summary_json(j, rs);
+  print_json_line(j);
 }
 
 void print_text(const EvalOptions& o, const SceneSpec& scene, const std::vector<TrialResult>& rs,
@@ -179,17 +172,22 @@ void print_pool_json(const EvalOptions& o, const SceneSpec& scene,
                      const std::vector<std::size_t>& chosen,
                      const std::vector<std::vector<TrialResult>>& results,
                      const std::vector<std::uint64_t>& seeds) {
-  std::string out =
-      "{\"pool\": " + json_string(o.genome_path) + ", " + scene_json(scene) + ", \"genomes\": [";
+  Json j;
+  j["pool"] = o.genome_path;
+  add_scene_json(j, scene);
+  Json genomes = Json::array();
   for (const std::size_t g : chosen) {
     const GenomeRecord& r = records[g];
-    out += g == chosen.front() ? "" : ", ";
-    out += "{\"index\": " + std::to_string(g) + ", \"label\": " + json_string(r.label) +
-           ", \"recorded_fitness\": " + (r.fitness ? format_double(*r.fitness) : "null") +
-           ", \"trials\": " + trials_json(results[g], seeds) + ", " + summary_json(results[g]) +
-           "}";
+    Json genome;
+    genome["index"] = g;
+    genome["label"] = r.label;
+    genome["recorded_fitness"] = r.fitness ? Json(*r.fitness) : Json(nullptr);
+    genome["trials"] = trials_json(results[g], seeds);
+    add_summary_json(genome, results[g]);
+    genomes.push_back(std::move(genome));
   }
-  std::printf("%s]}\n", out.c_str());
+  j["genomes"] = std::move(genomes);
+  print_json_line(j);
 }
 
 // A pool: a heading, then one line per genome, in file order.
@@ -230,14 +228,16 @@ int run_eval_recorded(const EvalOptions& o, const GenomeFile& file,
   const SimDef def = hall_sim_def(o.spec, o.genome_path);
   InProcessEvaluator evaluator(def, kEvalRules);
   const std::string source = std::filesystem::path(o.genome_path).filename().string();
-  std::string json = "{\"hall_of_fame\": " + json_string(o.genome_path) + ", \"aggregate\": \"" +
-                     std::string(aggregate_name(hall.aggregate)) + "\", ";
+  Json json;
+  json["hall_of_fame"] = o.genome_path;
+  json["aggregate"] = std::string(aggregate_name(hall.aggregate));
   // A hall that began late says where (null for a whole one).
-  json += "\"begins\": " +
-          (hall.begins ? "{\"stage\": " + std::to_string(stage_number(hall.begins->stage)) +
-                             ", \"generation\": " + std::to_string(hall.begins->generation) + "}"
-                       : std::string("null"));
-  json += ", \"genomes\": [";
+  json["begins"] = nullptr;
+  if (hall.begins) {
+    json["begins"]["stage"] = stage_number(hall.begins->stage);
+    json["begins"]["generation"] = hall.begins->generation;
+  }
+  json["genomes"] = Json::array();
   if (!o.json && hall.begins)
     std::printf("%s: %s\n", o.genome_path.c_str(), hall_begins_note(hall).c_str());
   std::size_t identical = 0;
@@ -252,16 +252,18 @@ int run_eval_recorded(const EvalOptions& o, const GenomeFile& file,
     const bool same = rerun == e.fitness;
     identical += same ? 1 : 0;
     if (o.json) {
-      char numbers[160];
-      std::snprintf(numbers, sizeof numbers,
-                    "\"recorded_fitness\": %.17g, \"rerun_fitness\": %.17g, \"identical\": %s",
-                    e.fitness, rerun, same ? "true" : "false");
-      json += (g == chosen.front() ? "{" : ", {") + std::string("\"index\": ") + std::to_string(g) +
-              ", \"stage\": " + std::to_string(stage_number(e.stage)) +
-              ", \"rank\": " + std::to_string(hall.rank(g)) +
-              ", \"generation\": " + std::to_string(e.generation) +
-              ", \"population_index\": " + std::to_string(e.index) + ", " + scene_json(e.scene) +
-              ", \"trials\": " + trials_json(results, e.trial_seeds) + ", " + numbers + "}";
+      Json genome;
+      genome["index"] = g;
+      genome["stage"] = stage_number(e.stage);
+      genome["rank"] = hall.rank(g);
+      genome["generation"] = e.generation;
+      genome["population_index"] = e.index;
+      add_scene_json(genome, e.scene);
+      genome["trials"] = trials_json(results, e.trial_seeds);
+      genome["recorded_fitness"] = e.fitness;
+      genome["rerun_fitness"] = rerun;
+      genome["identical"] = same;
+      json["genomes"].push_back(std::move(genome));
       continue;
     }
     std::printf("genome %zu (0..%zu) of %s: %s\n", g, file.records.size() - 1,
@@ -273,7 +275,7 @@ int run_eval_recorded(const EvalOptions& o, const GenomeFile& file,
                             .c_str());
   }
   if (o.json)
-    std::printf("%s]}\n", json.c_str());
+    print_json_line(json);
   else if (chosen.size() > 1)
     std::printf("%zu of %zu genomes re-run identical to their recorded fitness\n", identical,
                 chosen.size());
@@ -333,14 +335,17 @@ int run_eval_run(const EvalOptions& o) {
   const std::string genome = (std::filesystem::path(o.run_dir) / "best.xml").string();
   const bool same = r.rerun == r.recorded;
   if (o.json) {
-    std::printf(
-        "{\"run\": %s, \"genome\": %s, %s, \"generation\": %d, \"aggregate\": \"%s\", "
-        "\"trials\": %s, \"recorded_fitness\": %.17g, \"rerun_fitness\": %.17g, "
-        "\"identical\": %s}\n",
-        json_string(o.run_dir).c_str(), json_string(genome).c_str(),
-        scene_json(trials.front().scene).c_str(), r.evolved.generation,
-        std::string(aggregate_name(r.evolved.aggregate)).c_str(),
-        trials_json(r.results, seeds).c_str(), r.recorded, r.rerun, same ? "true" : "false");
+    Json j;
+    j["run"] = o.run_dir;
+    j["genome"] = genome;
+    add_scene_json(j, trials.front().scene);
+    j["generation"] = r.evolved.generation;
+    j["aggregate"] = std::string(aggregate_name(r.evolved.aggregate));
+    j["trials"] = trials_json(r.results, seeds);
+    j["recorded_fitness"] = r.recorded;
+    j["rerun_fitness"] = r.rerun;
+    j["identical"] = same;
+    print_json_line(j);
     return 0;
   }
   std::printf("%s %s, the trial%s of stage-2 generation %d that scored it\n", genome.c_str(),

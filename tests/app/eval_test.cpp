@@ -14,6 +14,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "common/genome/genome_xml.hpp"
 #include "common/run/best_files.hpp"
 #include "common/run/hall_of_fame.hpp"
@@ -31,17 +33,29 @@ using ::testing::HasSubstr;
 const std::string kGenomes = std::string(SNAKEBOT_SOURCE_DIR) + "/configs/genomes/";
 const std::string kSmoke = std::string(SNAKEBOT_SOURCE_DIR) + "/configs/smoke.toml";
 
-// Every value of `"key": VALUE` in `text`, in order (VALUE up to the next ',' or '}').
-std::vector<std::string> json_values(const std::string& text, const std::string& key) {
-  std::vector<std::string> out;
-  const std::string needle = "\"" + key + "\": ";
-  for (std::size_t at = text.find(needle); at != std::string::npos;
-       at = text.find(needle, at + 1)) {
-    const std::size_t from = at + needle.size();
-    out.push_back(text.substr(from, text.find_first_of(",}", from) - from));
+// Parsed keeping the order of the keys, which eval's JSON fixes.
+using Json = nlohmann::ordered_json;
+
+// The one JSON object `eval --json` printed, on one line.
+Json eval_json(const CommandResult& r) {
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  return Json::parse(r.output);
+}
+
+// The keys of a JSON object, in order, separated by spaces.
+std::string keys(const Json& object) {
+  std::string out;
+  for (const auto& [key, value] : object.items()) {
+    if (!out.empty()) out += ' ';
+    out += key;
   }
   return out;
 }
+
+// The keys of one trial in every JSON form.
+const std::string kTrialKeys =
+    "trial_seed fitness progress_m distance_m peak_progress_m peak_height_m sensor_activations "
+    "control_steps simulated_s status message exit_time_s pose_hash";
 
 // The text between `from` and the next `to` in `text` ("" if absent).
 std::string between(const std::string& text, const std::string& from, const std::string& to) {
@@ -69,17 +83,23 @@ TEST(EvalPool, EveryGenomeInFileOrderAsIfEvaluatedAlone) {
   const CommandResult pool =
       run_command(snakebot_command("eval " + dir + "/pool.xml --json" + options));
   ASSERT_EQ(pool.exit_code, 0) << pool.output;
-  EXPECT_THAT(pool.output, HasSubstr("{\"pool\": \"" + dir +
-                                     "/pool.xml\", \"scene\": \"corridor\", "
-                                     "\"terrain\": \"rough\", \"map_seed\": 3, \"genomes\": ["));
-  EXPECT_EQ(json_values(pool.output, "index"), (std::vector<std::string>{"0", "1", "2"}));
-  EXPECT_EQ(json_values(pool.output, "recorded_fitness"),
-            (std::vector<std::string>{"3.5", "0.25", "1"}));
-  const std::vector<std::string> means = json_values(pool.output, "fitness_mean");
-  ASSERT_EQ(means.size(), 3u) << pool.output;
-  EXPECT_EQ(json_values(pool.output, "trial_seed").size(), 6u);
-  const std::vector<std::string> hashes = json_values(pool.output, "pose_hash");
-  ASSERT_EQ(hashes.size(), 6u);
+  const Json pooled = eval_json(pool);
+  EXPECT_EQ(keys(pooled), "pool scene terrain map_seed genomes");
+  EXPECT_EQ(pooled["pool"], dir + "/pool.xml");
+  EXPECT_EQ(pooled["scene"], "corridor");
+  EXPECT_EQ(pooled["terrain"], "rough");
+  EXPECT_EQ(pooled["map_seed"], 3);
+  const Json& entries = pooled["genomes"];
+  ASSERT_EQ(entries.size(), 3u) << pool.output;
+  for (std::size_t g = 0; g < entries.size(); ++g) {
+    EXPECT_EQ(keys(entries[g]),
+              "index label recorded_fitness trials fitness_mean fitness_min fitness_sd");
+    EXPECT_EQ(entries[g]["index"], g);
+    EXPECT_EQ(entries[g]["recorded_fitness"].get<double>(), recorded[g]);
+    ASSERT_EQ(entries[g]["trials"].size(), 2u);
+    EXPECT_EQ(keys(entries[g]["trials"][0]), kTrialKeys);
+    EXPECT_EQ(entries[g]["trials"][1]["trial_seed"], 6);
+  }
   const CommandResult text = run_command(snakebot_command("eval " + dir + "/pool.xml" + options));
   ASSERT_EQ(text.exit_code, 0) << text.output;
   EXPECT_THAT(text.output, HasSubstr(dir + "/pool.xml: 3 genomes in the corridor (rough terrain, "
@@ -88,11 +108,12 @@ TEST(EvalPool, EveryGenomeInFileOrderAsIfEvaluatedAlone) {
     const CommandResult alone =
         run_command(snakebot_command("eval " + dir + "/" + names[g] + " --json" + options));
     ASSERT_EQ(alone.exit_code, 0) << alone.output;
-    EXPECT_EQ(json_values(alone.output, "fitness_mean"), std::vector<std::string>{means[g]})
+    const Json single = eval_json(alone);
+    EXPECT_EQ(single["fitness_mean"].get<double>(), entries[g]["fitness_mean"].get<double>())
         << names[g];
-    EXPECT_EQ(json_values(alone.output, "pose_hash"),
-              std::vector<std::string>(hashes.begin() + 2 * g, hashes.begin() + 2 * g + 2))
-        << names[g];
+    for (std::size_t k = 0; k < 2; ++k)
+      EXPECT_EQ(single["trials"][k]["pose_hash"], entries[g]["trials"][k]["pose_hash"])
+          << names[g] << " trial " << k;
     // One line per genome, with the mean the genome alone prints.
     const CommandResult alone_text =
         run_command(snakebot_command("eval " + dir + "/" + names[g] + options));
@@ -188,18 +209,21 @@ TEST(EvalRun, RerunsTheBestGenomeInTheTrialsThatScoredIt) {
   ASSERT_EQ(evolved.exit_code, 0) << evolved.output;
   const std::optional<RunSummary> summary = read_summary(run);
   ASSERT_TRUE(summary.has_value());
-  // The fitness as eval prints it (%.17g: the same double as summary.json's shortest form).
-  char recorded[64];
-  std::snprintf(recorded, sizeof recorded, "%.17g", summary->best_fitness);
-
   const CommandResult json = run_command(snakebot_command("eval --run " + run + " --json"));
   ASSERT_EQ(json.exit_code, 0) << json.output;
-  EXPECT_EQ(json_values(json.output, "trial_seed").size(), 3u) << json.output;
-  EXPECT_EQ(json_values(json.output, "aggregate"), std::vector<std::string>{"\"median\""});
-  EXPECT_EQ(json_values(json.output, "scene"), std::vector<std::string>{"\"corridor\""});
-  EXPECT_EQ(json_values(json.output, "recorded_fitness"), std::vector<std::string>{recorded});
-  EXPECT_EQ(json_values(json.output, "rerun_fitness"), std::vector<std::string>{recorded});
-  EXPECT_EQ(json_values(json.output, "identical"), std::vector<std::string>{"true"});
+  const Json rerun = eval_json(json);
+  EXPECT_EQ(keys(rerun),
+            "run genome scene terrain map_seed generation aggregate trials recorded_fitness "
+            "rerun_fitness identical");
+  EXPECT_EQ(rerun["run"], run);
+  EXPECT_EQ(rerun["genome"], run + "/best.xml");
+  EXPECT_EQ(rerun["trials"].size(), 3u) << json.output;
+  EXPECT_EQ(rerun["aggregate"], "median");
+  EXPECT_EQ(rerun["scene"], "corridor");
+  // Every bit of the double summary.json recorded.
+  EXPECT_EQ(rerun["recorded_fitness"].get<double>(), summary->best_fitness);
+  EXPECT_EQ(rerun["rerun_fitness"].get<double>(), summary->best_fitness);
+  EXPECT_EQ(rerun["identical"], true);
 
   const CommandResult text = run_command(snakebot_command("eval --run " + run));
   ASSERT_EQ(text.exit_code, 0) << text.output;
@@ -246,31 +270,43 @@ TEST(EvalHallOfFame, EachGenomeReRunsInTheTrialsThatScoredIt) {
 
   const CommandResult json = run_command(snakebot_command("eval " + file + " --json"));
   ASSERT_EQ(json.exit_code, 0) << json.output;
-  EXPECT_THAT(json.output,
-              HasSubstr("{\"hall_of_fame\": \"" + file +
-                        "\", \"aggregate\": \"median\", \"begins\": null, \"genomes\": "
-                        "[{\"index\": 0, "
-                        "\"stage\": 2, \"rank\": 0, "));
-  EXPECT_EQ(json_values(json.output, "identical"), std::vector<std::string>(6, "true"));
-  std::vector<std::string> recorded;
-  for (const HallOfFameEntry& e : hall.entries) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.17g", e.fitness);
-    recorded.push_back(buf);
+  const Json rerun = eval_json(json);
+  EXPECT_EQ(keys(rerun), "hall_of_fame aggregate begins genomes");
+  EXPECT_EQ(rerun["hall_of_fame"], file);
+  EXPECT_EQ(rerun["aggregate"], "median");
+  EXPECT_TRUE(rerun["begins"].is_null());
+  const Json& entries = rerun["genomes"];
+  ASSERT_EQ(entries.size(), 6u) << json.output;
+  EXPECT_EQ(keys(entries[0]),
+            "index stage rank generation population_index scene terrain map_seed trials "
+            "recorded_fitness rerun_fitness identical");
+  for (std::size_t g = 0; g < entries.size(); ++g) {
+    const HallOfFameEntry& e = hall.entries[g];
+    EXPECT_EQ(entries[g]["index"], g);
+    EXPECT_EQ(entries[g]["stage"], g < 3 ? 2 : 1);
+    EXPECT_EQ(entries[g]["rank"], g % 3);
+    EXPECT_EQ(entries[g]["scene"], g < 3 ? "corridor" : "plain");
+    EXPECT_EQ(entries[g]["trials"].size(), 2u);
+    EXPECT_EQ(entries[g]["recorded_fitness"].get<double>(), e.fitness) << "genome " << g;
+    EXPECT_EQ(entries[g]["rerun_fitness"].get<double>(), e.fitness) << "genome " << g;
+    EXPECT_EQ(entries[g]["identical"], true) << "genome " << g;
   }
-  EXPECT_EQ(json_values(json.output, "recorded_fitness"), recorded);
-  EXPECT_EQ(json_values(json.output, "rerun_fitness"), recorded);
-  EXPECT_EQ(json_values(json.output, "trial_seed").size(), 12u);
-  EXPECT_EQ(json_values(json.output, "scene"),
-            (std::vector<std::string>{"\"corridor\"", "\"corridor\"", "\"corridor\"", "\"plain\"",
-                                      "\"plain\"", "\"plain\""}));
+  // A hall that began late says where.
+  std::string late = slurp(file);
+  late.replace(late.find("aggregate=\"median\""), 18,
+               "aggregate=\"median\" begins_stage=\"1\" begins_generation=\"3\"");
+  std::ofstream(run + "/late.xml") << late;
+  const CommandResult begun =
+      run_command(snakebot_command("eval " + run + "/late.xml --genome 5 --json"));
+  ASSERT_EQ(begun.exit_code, 0) << begun.output;
+  EXPECT_EQ(eval_json(begun)["begins"], Json::parse(R"({"stage":1,"generation":3})"));
 
   // Entry 0 is the run's best: the trials and fitness `eval --run` re-runs.
   const CommandResult best = run_command(snakebot_command("eval " + file + " --genome 0"));
   ASSERT_EQ(best.exit_code, 0) << best.output;
   const CommandResult by_run = run_command(snakebot_command("eval --run " + run + " --json"));
   ASSERT_EQ(by_run.exit_code, 0) << by_run.output;
-  EXPECT_EQ(json_values(by_run.output, "rerun_fitness"), std::vector<std::string>{recorded[0]});
+  EXPECT_EQ(eval_json(by_run)["rerun_fitness"].get<double>(), hall.entries[0].fitness);
   EXPECT_THAT(best.output,
               HasSubstr("genome 0 (0..5) of " + file + ": stage 2 rank 0 (0..2), fitness "));
   EXPECT_THAT(best.output, HasSubstr("(hall_of_fame.xml), re-run "));
@@ -342,6 +378,11 @@ TEST_F(EvalProcessTest, AnotherProcessGivesTheSameBitsAsThisOne) {
                        "--json --config " +
                        config));
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  const Json evaluated = eval_json(r);
+  EXPECT_EQ(keys(evaluated),
+            "genome scene terrain map_seed trials fitness_mean fitness_min fitness_sd");
+  EXPECT_EQ(evaluated["genome"], kSidewinder);
+  ASSERT_EQ(evaluated["trials"].size(), 2u) << r.output;
   SimDef def;
   def.physics.trial_duration_s = 2.0;
   TrialRunner runner(def);
@@ -349,25 +390,23 @@ TEST_F(EvalProcessTest, AnotherProcessGivesTheSameBitsAsThisOne) {
   const Genome g = read_genome_file(kSidewinder);
   for (std::uint64_t seed : {9u, 10u}) {
     const TrialResult t = runner.run(g, TrialSpec{scene, seed});
-    char hash[40];
-    std::snprintf(hash, sizeof hash, "\"pose_hash\": \"%016" PRIx64 "\"", t.pose_hash);
-    EXPECT_THAT(r.output, HasSubstr(hash)) << "trial seed " << seed;
-    char height[80];
-    std::snprintf(height, sizeof height, "\"peak_height_m\": %.17g, ", t.peak_height_m);
-    EXPECT_THAT(r.output, HasSubstr(height)) << "trial seed " << seed;
+    const Json& trial = evaluated["trials"][seed - 9];
+    EXPECT_EQ(keys(trial), kTrialKeys);
+    char hash[24];
+    std::snprintf(hash, sizeof hash, "%016" PRIx64, t.pose_hash);
+    EXPECT_EQ(trial["pose_hash"], hash) << "trial seed " << seed;
+    EXPECT_EQ(trial["peak_height_m"].get<double>(), t.peak_height_m) << "trial seed " << seed;
+    EXPECT_EQ(trial["fitness"].get<double>(), t.fitness) << "trial seed " << seed;
     EXPECT_GE(t.peak_height_m, def.physics.segment_radius_m);
-    char seed_text[40];
-    std::snprintf(seed_text, sizeof seed_text, "\"trial_seed\": %" PRIu64, seed);
-    EXPECT_THAT(r.output, HasSubstr(seed_text));
+    EXPECT_EQ(trial["trial_seed"], seed);
+    EXPECT_EQ(trial["status"], "ok");
   }
   // The summary is the mean and minimum of exactly these trials' fitness.
   const double f9 = runner.run(g, TrialSpec{scene, 9}).fitness;
   const double f10 = runner.run(g, TrialSpec{scene, 10}).fitness;
-  char summary[120];
-  std::snprintf(summary, sizeof summary, "\"fitness_mean\": %.17g, \"fitness_min\": %.17g",
-                (f9 + f10) / 2.0, std::min(f9, f10));
-  EXPECT_THAT(r.output, HasSubstr(summary));
-  EXPECT_THAT(r.output, HasSubstr("\"fitness_sd\": "));
+  EXPECT_EQ(evaluated["fitness_mean"].get<double>(), (f9 + f10) / 2.0);
+  EXPECT_EQ(evaluated["fitness_min"].get<double>(), std::min(f9, f10));
+  EXPECT_TRUE(evaluated["fitness_sd"].is_number());
 }
 
 TEST(EvalCommand, WritesTheTrajectory) {

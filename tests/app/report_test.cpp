@@ -13,7 +13,8 @@
 #include <sstream>
 #include <string>
 
-#include "common/base/parse_number.hpp"
+#include <nlohmann/json.hpp>
+
 #include "common/run/run_summary.hpp"
 #include "run_helpers.hpp"
 
@@ -76,7 +77,7 @@ void expect_figure6_reproduces_the_best(const std::string& out, const std::strin
         "eval " + dir + "/best.xml --scene corridor --map-seed " + map_seed + " --json --config " +
         dir + "/config.toml --trial-seed " + trial_seed + (terrain == "rough" ? " --rough" : "")));
     ASSERT_EQ(eval.exit_code, 0) << line << "\n" << eval.output;
-    EXPECT_EQ(parse_number<double>(between(eval.output, "\"fitness_mean\": ", ",")),
+    EXPECT_EQ(nlohmann::json::parse(eval.output)["fitness_mean"].get<double>(),
               summary->best_fitness)
         << line << "\n"
         << eval.output;
