@@ -83,6 +83,11 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME scripts_power
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/power_test.py ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts_power PROPERTIES LABELS scripts TIMEOUT 120)
+# scripts/calibration_gate.py, issue 21's gate on canonical run folders, on synthetic folders.
+add_test(NAME scripts_calibration_gate
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/calibration_gate_test.py
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts_calibration_gate PROPERTIES LABELS scripts TIMEOUT 60)
 # The documentation (README.md, docs/*.md): relative links and their #anchors resolve, no link leaves
 # the repository, README stays short (scripts/check_docs.py; the test also checks the checker).
 add_test(NAME docs_links
