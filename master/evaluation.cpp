@@ -1,6 +1,7 @@
 #include "master/evaluation.hpp"
 
 #include <algorithm>
+#include <string>
 
 #include "common/genome/genome_xml.hpp"
 #include "master/trial_order.hpp"
@@ -33,18 +34,28 @@ std::optional<GenerationScore> PopulationEvaluator::evaluate(const std::vector<G
   const std::vector<std::uint64_t>& seeds = trials.trial_seeds;
   forget_other_trials(trials);
   const std::size_t n = population.size();
-  // The trials not known yet, each once, in population and seed order.
+  // Each genome is written once: its text keys its results and is what its jobs send
+  // (TrialJob::genome_xml). Writing checks the trees (complete, typed, finite constants; an
+  // InternalError otherwise): the master's one check of a genome before it is sent. The run's
+  // rules (sensing, depth and size limits) hold upstream and are not checked here: breeding keeps
+  // them by construction (master/initialisation.cpp and variation.cpp within gp_def.cpp's
+  // bounds), a pool or a checkpoint is checked when read (master/seed_pool.cpp,
+  // run_checkpoint.cpp). The worker checks what it receives (worker/trial_service.cpp).
+  std::vector<std::string> xml(n);
   std::vector<GenomeKey> keys(n);
+  // The trials not known yet, each once, in population and seed order.
   std::vector<TrialJob> jobs;
   std::vector<Key> job_keys;
   std::map<Key, std::size_t> queued;
   for (std::size_t i = 0; i < n; ++i) {
-    keys[i] = genome_key(genome_to_xml(population[i]));
+    xml[i] = genome_to_xml(population[i]);
+    keys[i] = genome_key(xml[i]);
     for (std::uint64_t seed : seeds) {
       const Key k{keys[i], sc.kind, sc.terrain, sc.map_seed, seed};
       if (known_.contains(k) || queued.contains(k)) continue;
       queued.emplace(k, jobs.size());
-      jobs.push_back(TrialJob{&population[i], TrialSpec{sc, seed}});
+      jobs.push_back(
+          TrialJob{.genome = &population[i], .trial = TrialSpec{sc, seed}, .genome_xml = &xml[i]});
       job_keys.push_back(k);
     }
   }

@@ -101,6 +101,9 @@ TrialRunner::TrialRunner(const SimDef& def, StaticPass pass) : def_(def), pass_(
 
 TrialResult TrialRunner::run(const Genome& genome, const TrialSpec& spec, TrajectoryRecorder* rec) {
   // A genome that cannot be evaluated is reported, not thrown: the worker must keep serving.
+  // Not a check of the genome rules (the trial service's, on what arrives) but the tree
+  // evaluator's precondition, kept for the callers that run genomes directly (eval, replay,
+  // benchmarks): it reads a tree by arities and would run off the end of a malformed one.
   if (!genome.horizontal.well_formed() || !genome.vertical.well_formed())
     return trial_error(genome.horizontal.well_formed() ? "the vertical tree is malformed"
                                                        : "the horizontal tree is malformed");

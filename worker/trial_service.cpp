@@ -24,8 +24,9 @@ TrialBatch InProcessEvaluator::evaluate(const std::vector<TrialJob>& jobs) {
       batch.results.clear();
       return batch;
     }
-    // What a worker does with the job's XML, without the round trip (which is exact).
-    // TrialRunner::run never throws: a failing trial is its result.
+    // What a worker does with the job's XML, without the round trip (which is exact): the one
+    // check of the genome rules on this side. TrialRunner::run never throws: a failing trial is its
+    // result.
     if (const auto violation = check_genome(*job.genome, rules_))
       batch.results.push_back(trial_error("trial genome: " + *violation));
     else
@@ -40,6 +41,8 @@ std::string handle_trial_request(std::string_view request, TrialRunner& runner,
   // anything else is a bug, which serve_jobs answers as an error reply.
   try {
     const TrialRequest r = decode_request(request, "trial request");
+    // The one check of the genome rules on the worker: reading it with them (the master's
+    // checks do not count here, the bytes came over the wire).
     const Genome g = genome_from_xml(r.genome_xml, "trial request genome", rules);
     return encode_result(runner.run(g, r.spec));
   } catch (const InputError& e) {

@@ -252,6 +252,8 @@ void Dispatcher::Batch::take(Message m) {
 }
 
 TrialBatch DispatchEvaluator::evaluate(const std::vector<TrialJob>& jobs) {
+  // A job's genome is written here only if the caller did not hand its text over (the evolution
+  // does, written once per genome for all its trials).
   std::vector<std::string> requests;
   requests.reserve(jobs.size());
   for (const TrialJob& job : jobs)

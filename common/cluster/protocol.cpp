@@ -65,20 +65,29 @@ T number(const Header& h, std::string_view key, const std::string& source) {
 
 }  // namespace
 
-std::string encode_request(const TrialRequest& r) {
+namespace {
+
+std::string encode_trial(const TrialSpec& spec, std::string_view genome_xml) {
   std::string out = "trial scene=";
-  out += name(r.spec.scene.kind);
+  out += name(spec.scene.kind);
   out += " terrain=";
-  out += name(r.spec.scene.terrain);
-  out += " map_seed=" + std::to_string(r.spec.scene.map_seed);
-  out += " trial_seed=" + std::to_string(r.spec.trial_seed);
+  out += name(spec.scene.terrain);
+  out += " map_seed=" + std::to_string(spec.scene.map_seed);
+  out += " trial_seed=" + std::to_string(spec.trial_seed);
   out += '\n';
-  out += r.genome_xml;
+  out += genome_xml;
   return out;
 }
 
+}  // namespace
+
+std::string encode_request(const TrialRequest& r) {
+  return encode_trial(r.spec, r.genome_xml);
+}
+
 std::string encode_job(const TrialJob& job) {
-  return encode_request(TrialRequest{job.trial, genome_to_xml(*job.genome)});
+  if (job.genome_xml != nullptr) return encode_trial(job.trial, *job.genome_xml);
+  return encode_trial(job.trial, genome_to_xml(*job.genome));
 }
 
 TrialRequest decode_request(std::string_view payload, const std::string& source) {

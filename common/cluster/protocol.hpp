@@ -18,7 +18,8 @@ struct TrialRequest {
 };
 
 std::string encode_request(const TrialRequest& r);
-// The request of a batch evaluator's job: its trial and its genome as XML.
+// The request of a batch evaluator's job: its trial and its genome as XML (the job's
+// TrialJob::genome_xml if it carries it, else written here; the same bytes either way).
 std::string encode_job(const TrialJob& job);
 // Throws InputError naming `source` on a malformed request.
 TrialRequest decode_request(std::string_view payload, const std::string& source);

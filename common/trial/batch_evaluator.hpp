@@ -13,6 +13,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "common/base/process_usage.hpp"
@@ -29,6 +30,10 @@ struct TrialJob {
   TrialSpec trial;
   const SimDef* def = nullptr;  // the settings to run it with (alive for the call); null: the
                                 // evaluator's
+  // The genome as genome_to_xml(*genome) writes it (alive for the call), if the caller has it
+  // already: an evaluator that sends genomes sends this text instead of writing it again. Null:
+  // written when needed. Never a different genome's text.
+  const std::string* genome_xml = nullptr;
 };
 
 enum class BatchOutcome : std::uint8_t { Complete, Stopped };

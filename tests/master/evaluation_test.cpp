@@ -30,6 +30,8 @@ class TableEvaluator final : public BatchEvaluator {
     for (const TrialJob& j : jobs) {
       ++simulated;
       dispatched.push_back(*j.genome);
+      texts.push_back(j.genome_xml != nullptr ? *j.genome_xml : "");
+      text_at.push_back(j.genome_xml);
       const auto index = static_cast<double>(
           std::find(genomes_.begin(), genomes_.end(), *j.genome) - genomes_.begin());
       TrialResult r;
@@ -44,7 +46,9 @@ class TableEvaluator final : public BatchEvaluator {
 
   std::size_t batches = 0;
   std::size_t simulated = 0;
-  std::vector<Genome> dispatched;  // every job's genome, in the order the jobs came
+  std::vector<Genome> dispatched;           // every job's genome, in the order the jobs came
+  std::vector<std::string> texts;           // every job's genome text ("" if none), in that order
+  std::vector<const std::string*> text_at;  // where each job's text was (alive in the call only)
   std::map<std::uint64_t, TrialResult> forced;
 
  private:
@@ -90,6 +94,24 @@ TEST(PopulationEvaluator, DispatchesTheLongestPredictedFirstAndPutsResultsBackIn
     EXPECT_EQ(cache[k].trial_seed, k % 2 == 0 ? 3u : 5u) << k;
     EXPECT_EQ(cache[k].fitness, 10.0 * static_cast<double>(k / 2) + (k % 2 == 0 ? 3 : 5)) << k;
   }
+}
+
+TEST(PopulationEvaluator, WritesEachGenomeOnceAndHandsTheTextToAllItsJobs) {
+  const std::vector<Genome> g = genomes(4);
+  TableEvaluator table(g);
+  std::vector<CacheEntry> cache;
+  PopulationEvaluator eval(table, cache, FitnessAggregate::Mean);
+  ASSERT_TRUE(eval.evaluate(g, trials({3, 5, 8})).has_value());
+  ASSERT_EQ(table.texts.size(), 12u);
+  std::map<std::string, const std::string*> text_of;
+  for (std::size_t k = 0; k < table.texts.size(); ++k) {
+    // The genome's own text, as the dispatcher would write it.
+    EXPECT_EQ(table.texts[k], genome_to_xml(table.dispatched[k])) << k;
+    // One text per genome, shared by its three trials.
+    EXPECT_EQ(text_of.emplace(table.texts[k], table.text_at[k]).first->second, table.text_at[k])
+        << k;
+  }
+  EXPECT_EQ(text_of.size(), 4u);
 }
 
 TEST(PopulationEvaluator, AGenomeSeenAgainOnTheSameTrialsIsNotSimulatedAgainAndIsCounted) {

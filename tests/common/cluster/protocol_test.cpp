@@ -9,6 +9,8 @@
 
 #include "common/base/errors.hpp"
 #include "common/cluster/envelope.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "support/random_genome.hpp"
 
 namespace snakebot {
 namespace {
@@ -25,6 +27,22 @@ TEST(Protocol, RequestRoundTrip) {
   const TrialRequest back = decode_request(encode_request(r), "test");
   EXPECT_EQ(back.spec, r.spec);
   EXPECT_EQ(back.genome_xml, r.genome_xml);
+}
+
+TEST(Protocol, AJobSendsTheGenomeTextItCarriesOrWritesTheSameBytes) {
+  Rng rng = derive_rng(5, 0, 0, 0, StreamPurpose::Test);
+  const Genome g = testing::random_genome(rng);
+  const TrialSpec spec{SceneSpec{SceneKind::Corridor, Terrain::Smooth, 4}, 9};
+  const std::string xml = genome_to_xml(g);
+  const std::string written = encode_job(TrialJob{.genome = &g, .trial = spec});
+  EXPECT_EQ(written, encode_request(TrialRequest{spec, xml}));
+  EXPECT_EQ(encode_job(TrialJob{.genome = &g, .trial = spec, .genome_xml = &xml}), written);
+  // The text carried is sent as it is, not written again from the genome.
+  const std::string other = "<genome version=\"2\"/>\n";
+  EXPECT_EQ(decode_request(encode_job(TrialJob{.genome = &g, .trial = spec, .genome_xml = &other}),
+                           "test")
+                .genome_xml,
+            other);
 }
 
 TEST(Protocol, ResultRoundTripIsBitExact) {
