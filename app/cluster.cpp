@@ -4,7 +4,8 @@
 
 #include "common/base/errors.hpp"
 #include "common/cluster/mpi_transport.hpp"
-#include "worker/trial_service.hpp"
+#include "worker/in_process_evaluator.hpp"
+#include "worker/trial_server.hpp"
 
 namespace snakebot::app {
 

@@ -27,8 +27,8 @@
 #include "common/trial/trial_result.hpp"
 #include "common/trial/trial_spec.hpp"
 #include "report/best_rerun.hpp"
+#include "worker/in_process_evaluator.hpp"
 #include "worker/trial.hpp"
-#include "worker/trial_service.hpp"
 
 namespace snakebot::app {
 

@@ -40,7 +40,7 @@ std::optional<GenerationScore> PopulationEvaluator::evaluate(const std::vector<G
   // rules (sensing, depth and size limits) hold upstream and are not checked here: breeding keeps
   // them by construction (master/initialisation.cpp and variation.cpp within gp_def.cpp's
   // bounds), a pool or a checkpoint is checked when read (master/seed_pool.cpp,
-  // run_checkpoint.cpp). The worker checks what it receives (worker/trial_service.cpp).
+  // run_checkpoint.cpp). The worker checks what it receives (worker/trial_server.cpp).
   std::vector<std::string> xml(n);
   std::vector<GenomeKey> keys(n);
   // The trials not known yet, each once, in population and seed order.

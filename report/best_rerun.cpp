@@ -10,7 +10,7 @@
 #include "common/run/run_folder.hpp"
 #include "common/trial/fitness_aggregate.hpp"
 #include "report/served_evaluator.hpp"
-#include "worker/trial_service.hpp"
+#include "worker/in_process_evaluator.hpp"
 
 namespace snakebot::report {
 

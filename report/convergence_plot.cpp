@@ -89,7 +89,9 @@ PanelGrid::PanelGrid(std::size_t panels, std::size_t legend_entries, std::size_t
   columns = panels <= 1 ? 1 : 2;
   rows = std::max<std::size_t>(1, (panels + columns - 1) / columns);
   legend = panels > 1 && panels % 2 == 1 ? LegendPlace::InLastCell : LegendPlace::Below;
-  per_row = legend == LegendPlace::InLastCell ? 1 : per_row_below;
+  // One panel is 4 in wide: room for one entry a row (three overlapped, "interquartile range of
+  // best so far" alone takes half the width).
+  per_row = legend == LegendPlace::InLastCell || columns == 1 ? 1 : per_row_below;
   width_in = columns == 1 ? 4.0 : 3.5 * static_cast<double>(columns);
   legend_in =
       legend == LegendPlace::InLastCell

@@ -6,7 +6,7 @@
 
 #include "common/base/errors.hpp"
 #include "report/run_trials.hpp"
-#include "worker/trial_service.hpp"
+#include "worker/in_process_evaluator.hpp"
 
 namespace snakebot::report {
 

@@ -27,7 +27,7 @@ class ServedEvaluator final : public BatchEvaluator {
  private:
   BatchEvaluator& cluster_;
   SimDef served_;
-  std::unique_ptr<BatchEvaluator> here_;  // worker/trial_service.hpp's InProcessEvaluator
+  std::unique_ptr<BatchEvaluator> here_;  // worker/in_process_evaluator.hpp's InProcessEvaluator
 };
 
 // The results of `jobs` through `evaluator`, in the order of `jobs`. RuntimeFailure if the trials

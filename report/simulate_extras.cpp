@@ -13,7 +13,7 @@
 #include "common/run/run_folder.hpp"
 #include "report/robustness.hpp"
 #include "report/run_trials.hpp"
-#include "worker/trial_service.hpp"
+#include "worker/in_process_evaluator.hpp"
 
 namespace snakebot::report {
 

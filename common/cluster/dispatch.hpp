@@ -84,7 +84,7 @@ class Dispatcher {
 };
 
 // Trials on the worker ranks of `transport` (each worker serving them with worker/
-// trial_service.hpp's serve_trials). A malformed reply is an InputError naming the trial.
+// trial_server.hpp's serve_trials). A malformed reply is an InputError naming the trial.
 class DispatchEvaluator final : public BatchEvaluator {
  public:
   DispatchEvaluator(Transport& transport, DispatchOptions options)

@@ -1,9 +1,10 @@
 // The one way trials are run in batches (pagmo's "batch fitness evaluator"): trial jobs in, trial
-// results out, in the same order. Implementations: in this process (worker/trial_service.hpp's
-// InProcessEvaluator), on worker ranks over a Transport (common/cluster/dispatch.hpp's
-// DispatchEvaluator), and the report's mix of both (report/served_evaluator.hpp). The evolution,
-// `eval`, `replay` and the report all run their trials through it; a result never depends on
-// which implementation ran it, nor on the number of ranks.
+// results out, in the same order. Implementations: in this process
+// (worker/in_process_evaluator.hpp's InProcessEvaluator), on worker ranks over a Transport
+// (common/cluster/dispatch.hpp's DispatchEvaluator), and the report's mix of both
+// (report/served_evaluator.hpp). The evolution, `eval`, `replay` and the report all run their
+// trials through it; a result never depends on which implementation ran it, nor on the number of
+// ranks.
 //
 // A job may carry its own simulation settings (TrialJob::def): the report and `eval --run` re-run
 // each genome with the SimDef of the run that evolved it. InProcessEvaluator runs any SimDef; the

@@ -23,8 +23,8 @@
 #include "common/run/stats_csv.hpp"
 #include "common/trial/evolution_trials.hpp"
 #include "report/served_evaluator.hpp"
+#include "worker/in_process_evaluator.hpp"
 #include "worker/trial.hpp"
-#include "worker/trial_service.hpp"
 
 namespace snakebot::report {
 namespace {

@@ -22,8 +22,8 @@
 #include "common/run/run_summary.hpp"
 #include "common/run/stats_csv.hpp"
 #include "common/trial/evolution_trials.hpp"
+#include "worker/in_process_evaluator.hpp"
 #include "worker/trial.hpp"
-#include "worker/trial_service.hpp"
 
 namespace snakebot::report {
 namespace {

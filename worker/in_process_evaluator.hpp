@@ -1,19 +1,14 @@
-// Trials served by the simulation: the in-process BatchEvaluator (one rank, or the report's runs
-// with settings of their own), a worker's answer to one trial request, and the worker ranks'
-// loop serving trial requests. Never throws for a bad request or genome: it becomes a result
-// with status error.
+// The in-process BatchEvaluator: trials run one after the other in this process (one rank, or
+// the report's and eval's runs with settings of their own). Never throws for a genome that breaks
+// the rules: it becomes a result with status error, as on a worker rank.
 #pragma once
 
 #include <memory>
-#include <string>
-#include <string_view>
 #include <vector>
 
-#include "common/cluster/transport.hpp"
 #include "common/genome/genome_rules.hpp"
 #include "common/trial/batch_evaluator.hpp"
 #include "common/trial/sim_def.hpp"
-#include "worker/serve.hpp"
 #include "worker/trial.hpp"
 
 namespace snakebot {
@@ -35,14 +30,5 @@ class InProcessEvaluator final : public BatchEvaluator {
   GenomeRules rules_;
   std::vector<std::unique_ptr<TrialRunner>> other_runners_;  // of the jobs' other SimDefs
 };
-
-// Decodes a request, reads and checks its genome with `rules`, runs the trial, encodes the
-// result. A bad request or genome (InputError) is encoded as a result with status Error.
-std::string handle_trial_request(std::string_view request, TrialRunner& runner,
-                                 const GenomeRules& rules);
-
-// A worker rank's life: serves trial requests from rank 0 of `transport` with the simulation
-// `def` and genome `rules` until the master's Stop.
-ServeOutcome serve_trials(Transport& transport, const SimDef& def, const GenomeRules& rules);
 
 }  // namespace snakebot

@@ -2,7 +2,8 @@
 // directly; a malformed request or genome gives status error with the reason, never an exception.
 // The two batch evaluators: in this process, and dispatched to worker ranks (threads on an
 // in-memory transport), give the same bits whatever the number of ranks.
-#include "worker/trial_service.hpp"
+#include "worker/trial_server.hpp"
+#include "worker/in_process_evaluator.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
