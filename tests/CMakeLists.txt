@@ -67,7 +67,7 @@ snakebot_add_mpi_test(mpi_dispatch_test mpi/dispatch_test.cpp 2 4)
 set(SNAKEBOT_TEST_LABELS app)
 # snakebot_worker: tests/app/eval_test.cpp runs in this process the trials it asks `snakebot eval` for.
 snakebot_add_unit_tests(app_tests app snakebot_master snakebot_worker nlohmann_json::nlohmann_json)
-# What the launcher does when a rank dies or mpirun itself gets a signal differs (tests/app/evolve_test.cpp).
+# What the launcher does when a rank dies or mpirun itself gets a signal differs (tests/app/evolve_signals_test.cpp).
 target_compile_definitions(app_tests PRIVATE SNAKEBOT_MPIEXEC_OPENMPI=${SNAKEBOT_MPIEXEC_OPENMPI})
 unset(SNAKEBOT_TEST_LABELS)
 
