@@ -36,6 +36,8 @@ plot 'fig5_stage2_canonical.dat' using 1:(atmost($7)) with lines lw 0.5 lc rgb '
      'fig5_stage2_canonical.dat' using 1:(atmost($12)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
      'fig5_stage2_canonical.dat' using 1:(atmost($13)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
      'fig5_stage2_canonical.dat' using 1:(atmost($14)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($15)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
+     'fig5_stage2_canonical.dat' using 1:(atmost($16)) with lines lw 0.5 lc rgb '#b0303030' notitle, \
      'fig5_stage2_canonical.dat' using 1:(atmost($2)):(atmost($4)) with filledcurves fc rgb '#303030' fs transparent solid 0.22 noborder notitle, \
      'fig5_stage2_canonical.dat' using 1:(atmost($5)) with lines lw 1.2 dt 2 lc rgb '#303030' notitle, \
      'fig5_stage2_canonical.dat' using 1:(atmost($3)) with lines lw 2.5 lc rgb '#303030' notitle, \
@@ -58,7 +60,7 @@ unset object
 set xrange [0:1]
 set yrange [0:1]
 set arrow from 0.02,0.9286 to 0.11,0.9286 nohead lw 2.5 lc rgb '#303030'
-set label 'canonical: 8 finished runs' at 0.12,0.9286 left noenhanced font ',7'
+set label 'canonical: 10 finished runs' at 0.12,0.9286 left noenhanced font ',7'
 set arrow from 0.02,0.7857 to 0.11,0.7857 nohead lw 2.5 lc rgb '#606060'
 set label 'median of best so far' at 0.12,0.7857 left noenhanced font ',7'
 set object rect from 0.02,0.6143 to 0.11,0.6714 fc rgb '#cfcfcf' fs solid noborder
