@@ -6,17 +6,21 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <sstream>
+#include <thread>
 
 #include "app/cli_checks.hpp"
 #include "app/cluster.hpp"
 #include "app/commands.hpp"
 #include "app/install_paths.hpp"
+#include "build_commit.hpp"
 #include "common/base/errors.hpp"
 #include "common/base/stop_signal.hpp"
 #include "common/base/text_file.hpp"
 #include "common/run/checkpoint.hpp"
 #include "common/run/experiment_folder.hpp"
 #include "common/run/run_folder.hpp"
+#include "common/run/run_lock.hpp"
 #include "common/run/run_summary.hpp"
 #include "master/evolution.hpp"
 #include "master/experiment.hpp"
@@ -39,18 +43,26 @@ constexpr double kMeasuredSecondsPerEvaluation = 0.072;
 void print_estimate(const ExperimentDesign& e, double seconds) {
   std::printf("%-16s %5s %12s %14s\n", "arm", "runs", "evaluations", "core-hours");
   double total_evaluations = 0;
+  int total_runs = 0;
   for (const ArmCost& c : design_costs(e)) {
     total_evaluations += c.evaluations;
+    total_runs += c.runs;
     std::printf("%-16s %5d %12.0f %14.2f\n", c.arm.c_str(), c.runs, c.evaluations,
                 c.evaluations * seconds / 3600.0);
   }
-  std::printf("%-16s %5zu %12.0f %14.2f\n", "total", e.tasks.size(), total_evaluations,
+  std::printf("%-16s %5d %12.0f %14.2f\n", "total", total_runs, total_evaluations,
               total_evaluations * seconds / 3600.0);
   std::printf(
       "at most: every run to its generation caps, %.3f s of worker CPU per evaluation; "
       "allocated core-hours add the master's rank and idle cores\n",
       seconds);
 }
+
+// Whether an experiment folder may be run on by a build its build.txt does not list.
+enum class BuildCheck : std::uint8_t { Same, Any };
+
+// The experiment folder's list of the builds that ran it.
+constexpr const char* kBuildFile = "build.txt";
 
 struct ExperimentArgs {
   std::string config;
@@ -59,6 +71,7 @@ struct ExperimentArgs {
   std::optional<std::size_t> task;  // --task: only this one
   bool list_tasks = false;
   bool estimate = false;
+  BuildCheck build_check = BuildCheck::Same;
   double seconds_per_evaluation = kMeasuredSecondsPerEvaluation;
 };
 
@@ -86,8 +99,70 @@ void check_or_write_design(const ExperimentDesign& e, const std::string& design_
   }
 }
 
+// Runs one run of the design: resumes it from its checkpoint, or starts it.
+EvolveOutcome run_or_resume(const ExperimentTask& t, BatchEvaluator& runner) {
+  return fs::exists(fs::path(t.dir) / kCheckpointFile)
+             ? continue_run(t.config, t.dir, runner, CheckpointFallback::Never)
+             : start_run(t.config, t.dir, runner);
+}
+
+// How often a task waiting for another process's shared stage-1 run looks again.
+constexpr auto kStage1Poll = std::chrono::seconds(10);
+
+// The shared stage-1 run `s` finished before its paired task goes on: this process runs (or
+// resumes) it, or, while another process holds its folder (an array task of the same
+// experiment), waits for that one to finish it, saying so once. Stopped if a stop was asked.
+EvolveOutcome finish_shared_stage1(const ExperimentTask& s, BatchEvaluator& runner) {
+  bool said = false;
+  while (!run_finished(s.dir)) {
+    if (stop_requested()) return EvolveOutcome::Stopped;
+    try {
+      std::printf("experiment: shared stage 1 run %d (seed %llu) in %s\n", s.run,
+                  static_cast<unsigned long long>(s.config.seed), s.dir.c_str());
+      std::fflush(stdout);
+      return run_or_resume(s, runner);
+    } catch (const FolderInUse& e) {
+      if (!said)
+        std::printf(
+            "experiment: %s; waiting for that process to finish it (looking every %lld s)\n",
+            e.what(), static_cast<long long>(kStage1Poll.count()));
+      std::fflush(stdout);
+      said = true;
+    }
+    for (auto waited = std::chrono::seconds(0); waited < kStage1Poll && !stop_requested();
+         waited += std::chrono::seconds(1))
+      std::this_thread::sleep_for(std::chrono::seconds(1));
+  }
+  if (said) std::printf("experiment: %s finished; going on\n", s.dir.c_str());
+  return EvolveOutcome::Finished;
+}
+
+// The experiment folder's record of the builds that ran it, one line "commit SHA" each: runs made
+// by builds of different commits may differ (any change of a trial's result does), so a build
+// not listed is refused unless --other-build says to go on (and adds it to the list).
+void check_or_record_build(const std::string& out, BuildCheck check) {
+  const std::string file = (fs::path(out) / kBuildFile).string();
+  const std::string line = std::string("commit ") + SNAKEBOT_BUILD_COMMIT + "\n";
+  if (write_file_if_absent(file, line) == PublishOutcome::Written) return;
+  const std::string recorded = read_text_file(file);
+  std::istringstream lines(recorded);
+  for (std::string l; std::getline(lines, l);)
+    if (l + "\n" == line) return;
+  if (check == BuildCheck::Same)
+    throw InputError(file + ": this experiment was run by a build of another commit (" +
+                     excerpt(recorded.substr(0, recorded.find('\n'))) + "; this is commit " +
+                     SNAKEBOT_BUILD_COMMIT +
+                     "): a change of any trial's result would mix two experiments in one. Run it "
+                     "on with the build it lists (`snakebot version` prints a build's commit), or "
+                     "pass --other-build to go on with this one and add it to the list");
+  write_file_atomically(file, recorded + line);
+  std::printf("experiment: %s: this build (commit %s) is added to the builds that ran it\n",
+              file.c_str(), SNAKEBOT_BUILD_COMMIT);
+}
+
 int run_tasks(const ExperimentArgs& a, const ExperimentDesign& e, BatchEvaluator& runner) {
   check_or_write_design(e, a.config, a.out);
+  check_or_record_build(a.out, a.build_check);
   std::size_t finished = 0;
   // Run r of every arm before run r + 1 of any: an experiment stopped part-way (or still running
   // across sessions) has about as many finished runs in each arm. Task indices keep their order.
@@ -117,10 +192,13 @@ int run_tasks(const ExperimentArgs& a, const ExperimentDesign& e, BatchEvaluator
                 e.tasks.size() - 1, t.arm.c_str(), t.run,
                 static_cast<unsigned long long>(t.config.seed), t.dir.c_str());
     std::fflush(stdout);
-    const EvolveOutcome o = fs::exists(fs::path(t.dir) / kCheckpointFile)
-                                ? continue_run(t.config, t.dir, runner, CheckpointFallback::Never)
-                                : start_run(t.config, t.dir, runner);
-    if (o == EvolveOutcome::Stopped) break;
+    if (t.stage1 &&
+        finish_shared_stage1(e.stage1_runs[*t.stage1], runner) == EvolveOutcome::Stopped)
+      break;
+    if (t.stage1)
+      std::printf("experiment: %s run %d seeds stage 2 from %s\n", t.arm.c_str(), t.run,
+                  t.config.seed_pool.c_str());
+    if (run_or_resume(t, runner) == EvolveOutcome::Stopped) break;
     ++finished;
     ++ran;
     --left;
@@ -207,6 +285,10 @@ void add_experiment_command(CLI::App& app, CommandRun& run, MpiSession& mpi) {
       ->default_str("");
   cmd->add_flag("--list-tasks", args->list_tasks,
                 "Print every task: index, arm, run, seed, folder; run nothing");
+  cmd->add_flag_function(
+      "--other-build", [args](std::int64_t) { args->build_check = BuildCheck::Any; },
+      "Run on an experiment folder whose build.txt lists other builds (commits) only, adding "
+      "this one");
   cmd->add_flag("--estimate", args->estimate,
                 "Print each arm's runs, evaluations and core-hours at the generation caps; run "
                 "nothing");

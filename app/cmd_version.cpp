@@ -5,6 +5,7 @@
 #include <pugixml.hpp>
 
 #include "app/commands.hpp"
+#include "build_commit.hpp"
 #include "common/cluster/mpi_env.hpp"
 #include "worker/ode_handles.hpp"
 
@@ -15,6 +16,8 @@ void add_version_command(CLI::App& app, CommandRun& run) {
   cmd->callback([&run] {
     run = [] {
       std::printf("snakebot %s\n", SNAKEBOT_VERSION);
+      // An experiment folder's build.txt records this.
+      std::printf("commit: %s\n", SNAKEBOT_BUILD_COMMIT);
       // The MPI library snakebot was built against (slurm/lib.sh picks launcher flags from it).
       std::printf("MPI: %s\n", snakebot::MpiEnvironment::library_version().c_str());
       std::printf("ODE: %s\n", snakebot::ode_configuration().c_str());

@@ -256,8 +256,11 @@ int main(int argc, char** argv) {
   // the mean over the four populations.
   const ExperimentDesign design = read_experiment_design(argv[2], "/tmp/schedule-bench", {});
   double evaluations = 0;
-  for (const ArmCost& c : design_costs(design))
+  int runs = 0;  // the shared stage-1 runs, if any, included
+  for (const ArmCost& c : design_costs(design)) {
     evaluations += c.evaluations;
+    runs += c.runs;
+  }
   double mean_ms = 0;
   std::size_t n = 0;
   for (const auto& [name, t] : trials)
@@ -276,8 +279,8 @@ int main(int argc, char** argv) {
   const double master_share = 0.033;
   const double before_hours = trial_hours * 4.0 / (3.0 * e_before);
   const double after_hours = trial_hours * (3.0 + master_share) / (3.0 * e_after);
-  std::printf("\nprojection of %s: %zu runs, %.0f evaluations, %.0f simulated trials of %.1f ms\n",
-              argv[2], design.tasks.size(), evaluations, evaluations * 0.85, trial_ms);
+  std::printf("\nprojection of %s: %d runs, %.0f evaluations, %.0f simulated trials of %.1f ms\n",
+              argv[2], runs, evaluations, evaluations * 0.85, trial_ms);
   std::printf("trial core-hours %.1f\n", trial_hours);
   std::printf("before: 4 cores per run, efficiency %.1f%% -> allocated core-hours %.1f\n",
               100 * e_before, before_hours);

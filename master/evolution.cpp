@@ -71,6 +71,8 @@ class Engine {
         "run {}: approach {}, seed {}, population {}, {} trial(s) per genome ({}), {} job slot(s)",
         dir_, approach_name(config_.approach), config_.seed, config_.gp.population_size,
         config_.trials, aggregate_name(config_.aggregate), evaluator_.parallelism());
+    if (config_.stages == RunStages::Stage1)
+      log_->info("run.stages = \"stage1\": the run ends with stage 1 and its pool.xml");
     begin_stage();
     return run_loop();
   }
@@ -153,9 +155,15 @@ class Engine {
   }
 
   void load_pool_file() {
-    s_.pool = read_seed_pool(config_.seed_pool, config_.gp);
+    std::vector<GenomeRecord> records = read_seed_pool_records(config_.seed_pool, config_.gp);
+    s_.pool.clear();
+    for (GenomeRecord& r : records) {
+      s_.pool.push_back(r.genome);
+      // The run's own pool.xml says where each genome came from.
+      r.label = "from " + config_.seed_pool + (r.label.empty() ? "" : ": " + r.label);
+    }
     s_.pool_fitness.assign(s_.pool.size(), 0.0);
-    write_genomes_file((fs::path(dir_) / "pool.xml").string(), s_.pool, nullptr);
+    write_genome_records_file((fs::path(dir_) / kPoolFile).string(), records);
     log_->info("stage 2 seeded from pool file {}: pool of {} distinct genome(s){}",
                config_.seed_pool, s_.pool.size(), pool_shortfall());
   }
@@ -196,6 +204,9 @@ class Engine {
       if (stage_over(config_, s_.stage, s_.generation, s_.population, s_.fitness)) {
         if (s_.stage == Stage::Locomotion) {
           if (!hand_over_pool()) return stopped();
+          // A shared stage 1 ends here: other runs seed their stage 2 from its pool.xml.
+          if (config_.stages == RunStages::Stage1) return finish();
+          s_.stage = Stage::Sensing;
           begin_stage();
           s_.fitness.clear();
           if (!evaluate_and_record()) return stopped();
@@ -215,7 +226,7 @@ class Engine {
     }
   }
 
-  // Stage 1's pool to stage 2 (pool.xml), and stage 2 from now on. False if stopped while the
+  // Stage 1's pool for stage 2 (pool.xml). False if stopped while the
   // candidates were re-run (the run then resumes from stage 1's last checkpoint, and re-runs
   // them again: the same trials, the same pool).
   bool hand_over_pool() {
@@ -265,7 +276,6 @@ class Engine {
             ? fmt::format(" (recorded in evolution: {:.2f} to {:.2f})", *lo, *hi)
             : std::string(),
         generations);
-    s_.stage = Stage::Sensing;
     return true;
   }
 
@@ -437,7 +447,8 @@ class Engine {
     write_summary(dir_, summary(RunStatus::Finished));
     // The stage ended at its target (the best of the ending generation reached it) or its cap.
     const std::string end =
-        s_.best_fitness >= config_.target_fitness
+        s_.stage == Stage::Locomotion ? stage1_end()
+        : s_.best_fitness >= config_.target_fitness
             ? "its best reached run.target_fitness = " + format_double(config_.target_fitness)
             : cap_text();
     log_->info(

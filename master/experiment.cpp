@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -174,6 +175,39 @@ bool valid_arm_name(std::string_view name) {
   return true;
 }
 
+// experiment.shared_stage1, if given: two or more distinct seeding or GT arms of the design.
+void read_shared_stage1(const toml::table& t, const std::string& path, ExperimentDesign& e) {
+  const toml::node* node = t["experiment"]["shared_stage1"].node();
+  if (node == nullptr) return;
+  const auto line = static_cast<long>(node->source().begin.line);
+  const toml::array* list = node->as_array();
+  if (list == nullptr)
+    throw InputError(located(path, line,
+                             "experiment.shared_stage1 must be a list of arm names, e.g. "
+                             "shared_stage1 = [\"seeding\", \"gt\"]"));
+  for (const std::string& name : string_list(*list, path, "experiment.shared_stage1")) {
+    const auto arm = std::find_if(e.arms.begin(), e.arms.end(),
+                                  [&](const ExperimentArm& a) { return a.name == name; });
+    if (arm == e.arms.end())
+      throw InputError(located(path, line,
+                               "experiment.shared_stage1: \"" + excerpt(name) +
+                                   "\" is not an arm of the design (experiment.arms)"));
+    if (arm->approach != "seeding" && arm->approach != "gt")
+      throw InputError(located(path, line,
+                               "experiment.shared_stage1: arm \"" + name + "\" has approach " +
+                                   arm->approach +
+                                   ", which has no stage 1: only seeding and gt arms share one"));
+    if (std::find(e.shared_stage1.begin(), e.shared_stage1.end(), name) != e.shared_stage1.end())
+      throw InputError(
+          located(path, line, "experiment.shared_stage1 names \"" + name + "\" twice"));
+    e.shared_stage1.push_back(name);
+  }
+  if (e.shared_stage1.size() < 2)
+    throw InputError(located(path, line,
+                             "experiment.shared_stage1 needs two or more arms to share a stage 1 "
+                             "(one arm's stage 1 is its own: remove the key)"));
+}
+
 }  // namespace
 
 namespace {
@@ -221,6 +255,10 @@ ExperimentDesign read_plan(toml::table& t, const std::string& path,
         throw InputError(path + ": experiment.arms: \"" + excerpt(name) +
                          "\" is not an arm name (1-64 letters, digits, '-' or '_': it names the "
                          "arm's folder)");
+      if (name == kSharedStage1Folder)
+        throw InputError(path + ": experiment.arms: \"" + name +
+                         "\" names the folder of the shared stage-1 runs "
+                         "(experiment.shared_stage1): give the arm another name");
       for (const ExperimentArm& other : e.arms)
         if (other.name == name)
           throw InputError(path + ": experiment.arms names \"" + excerpt(name) + "\" twice");
@@ -272,10 +310,12 @@ ExperimentDesign read_plan(toml::table& t, const std::string& path,
     throw InputError(path +
                      ": the design has no arms: give experiment.arms = [...] with a table "
                      "[arms.NAME] per arm, or experiment.approaches = [...] with [configs]");
+  read_shared_stage1(t, path, e);
   // Every key of [experiment] must be known.
   if (const toml::table* ext = t["experiment"].as_table())
     for (const auto& [k, v] : *ext)
-      if (k.str() != "seed" && k.str() != "runs" && k.str() != "approaches" && k.str() != "arms")
+      if (k.str() != "seed" && k.str() != "runs" && k.str() != "approaches" && k.str() != "arms" &&
+          k.str() != "shared_stage1")
         throw InputError(located(path, static_cast<long>(v.source().begin.line),
                                  "unknown key \"experiment." + excerpt(k.str()) + "\""));
   for (const auto& [k, v] : t)
@@ -298,6 +338,76 @@ ExperimentDesign read_experiment_plan(const std::string& path) {
   return read_plan(t, path, sets);
 }
 
+namespace {
+
+// A string as a TOML value, for an override.
+std::string toml_string(const std::string& text) {
+  std::ostringstream os;
+  os << toml::value<std::string>(text);
+  return os.str();
+}
+
+// The keys only stage 2 reads: arms that share a stage 1 may differ in these alone.
+bool stage2_only_key(std::string_view key) {
+  static const std::vector<std::string_view> keys = {
+      "run.approach",       "run.stage2_generations", "run.seed_pool",        "run.stages",
+      "gp.gt_construction", "gp.gt_control_depth",    "gp.gt_seed_assignment"};
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
+}
+
+// The shared stage-1 runs of `e` (one per run index, from the first arm of shared_stage1), after
+// checking that every arm sharing them would have run the same stage 1 itself.
+void add_shared_stage1_runs(
+    ExperimentDesign& e, const std::string& out,
+    const std::function<RunConfig(const ExperimentArm&, std::vector<std::string>, std::uint64_t)>&
+        configure) {
+  const auto arm_named = [&](const std::string& name) -> const ExperimentArm& {
+    return *std::find_if(e.arms.begin(), e.arms.end(),
+                         [&](const ExperimentArm& a) { return a.name == name; });
+  };
+  const std::vector<std::string> stage1_only = {"run.stages=\"stage1\""};
+  const ExperimentArm& first = arm_named(e.shared_stage1.front());
+  for (const std::string& name : e.shared_stage1) {
+    const RunConfig own = configure(arm_named(name), {}, 1);
+    if (!own.seed_pool.empty() || own.stages != RunStages::Both)
+      throw InputError(arm_named(name).config_path + " (arm " + name +
+                       "): an arm of experiment.shared_stage1 runs both stages from the shared "
+                       "stage 1: it must not set run.seed_pool or run.stages itself");
+  }
+  const RunConfig reference = configure(first, stage1_only, 1);
+  for (const std::string& name : e.shared_stage1) {
+    if (name == first.name) continue;
+    std::string differences;
+    for (const std::string& d : evolution_differences(
+             reference.effective, configure(arm_named(name), stage1_only, 1).effective))
+      if (!stage2_only_key(d.substr(0, d.find(':')))) differences += "\n  " + d;
+    if (!differences.empty())
+      throw InputError(
+          "experiment.shared_stage1: arms " + first.name + " and " + name +
+          " would not run the same stage 1 (arm " + first.name + " -> arm " + name +
+          "):" + differences +
+          "\nonly the keys of stage 2 alone (run.approach, run.stage2_generations, gp.gt_*) may "
+          "differ between arms that share a stage 1: make these the same, or drop "
+          "experiment.shared_stage1");
+  }
+  for (int r = 0; r < e.runs; ++r) {
+    ExperimentTask run;
+    run.index = static_cast<std::size_t>(r);
+    run.arm = kSharedStage1Folder;
+    run.approach = first.approach;
+    run.run = r;
+    run.dir = run_folder_path(out, kSharedStage1Folder, r).string();
+    const std::uint64_t seed =
+        derive_seed(e.seed, kSharedStage1Stream, 0, static_cast<std::uint64_t>(r),
+                    StreamPurpose::Experiment) >>
+        1;
+    run.config = configure(first, stage1_only, seed);
+    e.stage1_runs.push_back(std::move(run));
+  }
+}
+
+}  // namespace
+
 ExperimentDesign read_experiment_design(const std::string& path, const std::string& out,
                                         const std::vector<std::string>& overrides) {
   toml::table t = parse_toml_file(path);
@@ -306,9 +416,23 @@ ExperimentDesign read_experiment_design(const std::string& path, const std::stri
   std::vector<std::string> sets;
   ExperimentDesign e = read_plan(t, path, sets);
 
+  // The arm decides run.approach, so one run config can serve several arms; the arm's own
+  // overrides come after the design's [set], and `extra` (this design's own keys) last.
+  const auto configure = [&](const ExperimentArm& arm, std::vector<std::string> extra,
+                             std::uint64_t seed) {
+    std::vector<std::string> task_sets = sets;
+    task_sets.insert(task_sets.end(), arm.overrides.begin(), arm.overrides.end());
+    task_sets.push_back("run.approach=" + arm.approach);
+    task_sets.insert(task_sets.end(), extra.begin(), extra.end());
+    return load_run_config(arm.config_path, task_sets, std::to_string(seed));
+  };
+  if (!e.shared_stage1.empty()) add_shared_stage1_runs(e, out, configure);
+
   std::string first_worker_side;
   for (std::size_t a = 0; a < e.arms.size(); ++a) {
     const ExperimentArm& arm = e.arms[a];
+    const bool shares_stage1 = std::find(e.shared_stage1.begin(), e.shared_stage1.end(),
+                                         arm.name) != e.shared_stage1.end();
     for (int r = 0; r < e.runs; ++r) {
       ExperimentTask task;
       task.index = a * static_cast<std::size_t>(e.runs) + static_cast<std::size_t>(r);
@@ -320,12 +444,13 @@ ExperimentDesign read_experiment_design(const std::string& path, const std::stri
           derive_seed(e.seed, static_cast<std::uint32_t>(a), 0, static_cast<std::uint64_t>(r),
                       StreamPurpose::Experiment) >>
           1;
-      // The arm decides run.approach, so one run config can serve several arms; the arm's own
-      // overrides come after the design's [set].
-      std::vector<std::string> task_sets = sets;
-      task_sets.insert(task_sets.end(), arm.overrides.begin(), arm.overrides.end());
-      task_sets.push_back("run.approach=" + task.approach);
-      task.config = load_run_config(arm.config_path, task_sets, std::to_string(seed));
+      std::vector<std::string> extra;
+      if (shares_stage1) {
+        task.stage1 = static_cast<std::size_t>(r);
+        const fs::path pool = fs::path(e.stage1_runs[static_cast<std::size_t>(r)].dir) / kPoolFile;
+        extra.push_back("run.seed_pool=" + toml_string(pool.string()));
+      }
+      task.config = configure(arm, extra, seed);
       const std::string side = worker_side(task.config);
       if (first_worker_side.empty())
         first_worker_side = side;
@@ -409,6 +534,15 @@ std::vector<ArmCost> design_costs(const ExperimentDesign& e) {
     ArmCost c{arm.name, 0, 0};
     for (const ExperimentTask& t : e.tasks) {
       if (t.arm != arm.name) continue;
+      c.evaluations += static_cast<double>(t.config.gp.population_size) *
+                       static_cast<double>(run_generation_cap(t.config));
+      ++c.runs;
+    }
+    out.push_back(c);
+  }
+  if (!e.stage1_runs.empty()) {
+    ArmCost c{kSharedStage1Folder, 0, 0};
+    for (const ExperimentTask& t : e.stage1_runs) {
       c.evaluations += static_cast<double>(t.config.gp.population_size) *
                        static_cast<double>(run_generation_cap(t.config));
       ++c.runs;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ struct ExperimentTask {
   int run = 0;            // 0..runs-1
   std::string dir;        // OUT/<arm>/run-NN (run_folder_path())
   RunConfig config;       // the arm's config with the overrides and the derived seed
+  // The shared stage-1 run whose pool.xml this run seeds its stage 2 from (OUT/stage1/run-NN,
+  // an index into ExperimentDesign::stage1_runs), for an arm of experiment.shared_stage1.
+  std::optional<std::size_t> stage1;
 };
 
 // An arm of a design: an approach, its run config and overrides of its own (an ablation such as
@@ -31,17 +35,28 @@ struct ExperimentArm {
   std::vector<std::string> overrides;  // "dotted.key=value", after the design's [set]
 };
 
+// The arm position of the shared stage-1 runs' seeds: beyond any real arm's.
+inline constexpr std::uint32_t kSharedStage1Stream = 0xffffffffu;
+
 struct ExperimentDesign {
   std::uint64_t seed = 1;           // experiment seed
   int runs = 1;                     // runs per arm
   std::vector<ExperimentArm> arms;  // in order
   std::vector<ExperimentTask> tasks;
+  // experiment.shared_stage1: the arms (seeding or GT) whose run r starts its corridor stage from
+  // one stage-1 run r, run once for all of them (empty: every run runs its own stage 1).
+  std::vector<std::string> shared_stage1;
+  // Those stage-1 runs, run r at position r: arm kSharedStage1Folder, run.stages = "stage1", the
+  // config of shared_stage1's first arm, a seed of their own. Not tasks: the first task that
+  // needs run r runs it.
+  std::vector<ExperimentTask> stage1_runs;
   std::string
       effective_text;  // the experiment file's effective form, run configs as absolute paths
 };
 
 // An arm's runs and fitness evaluations if every run goes to its generation caps
-// (population_size × run_generation_cap per run): an upper bound of what the design costs.
+// (population_size × run_generation_cap per run): an upper bound of what the design costs. The
+// shared stage-1 runs, if any, are one more entry, named kSharedStage1Folder.
 struct ArmCost {
   std::string arm;
   int runs = 0;
@@ -58,7 +73,10 @@ std::vector<ArmCost> design_costs(const ExperimentDesign& e);
 // run.approach is set to the arm's approach. `out` is the experiment folder. Run r of the arm
 // at position a gets seed derive_seed(seed, a, 0, r, Experiment). All runs must share the
 // simulation ([physics], [scene], [controller]) and the genome limits, since workers serve them
-// all.
+// all. An optional experiment.shared_stage1 = ["ARM", ...] names two or more seeding/GT arms
+// that share stage 1: their run r seeds stage 2 from OUT/stage1/run-NN/pool.xml, a stage-1 run
+// with seed derive_seed(seed, kSharedStage1Stream, 0, r, Experiment); their run configs must agree
+// on every key but those of stage 2 alone (InputError naming the keys otherwise).
 ExperimentDesign read_experiment_design(const std::string& path, const std::string& out,
                                         const std::vector<std::string>& overrides);
 

@@ -106,6 +106,11 @@ class CheckpointCheck {
 
  private:
   [[noreturn]] void fail(const std::string& what) const;
+  // A finished run of stage 1 alone (run.stages = "stage1"): it keeps the pool it handed on.
+  bool handed_pool() const {
+    return cp_.stage == Stage::Locomotion && c_.stages == RunStages::Stage1 &&
+           cp_.status == RunStatus::Finished;
+  }
   void hall_entry(const HallOfFame& hall, std::size_t i,
                   const std::map<std::pair<std::uint32_t, std::uint32_t>, Terrain>& scored_on,
                   std::map<Stage, std::set<GenomeKey>>& keys) const;
@@ -150,7 +155,8 @@ void CheckpointCheck::population() const {
 }
 
 void CheckpointCheck::pool() const {
-  const bool pooled = cp_.stage == Stage::Sensing && c_.approach != Approach::Canonical;
+  const bool pooled =
+      handed_pool() || (cp_.stage == Stage::Sensing && c_.approach != Approach::Canonical);
   if (!pooled && !cp_.pool.empty())
     fail("<pool> holds " + count(cp_.pool.size()) + " genomes in " + at_ +
          (c_.approach == Approach::Canonical ? " of canonical GP" : "") + ", where there is none");
@@ -228,7 +234,15 @@ std::vector<StatsRow> CheckpointCheck::stats_rows() const {
   if (rows.empty() || rows.back().stage != cp_.stage || rows.back().generation != cp_.generation)
     fail("<stats> does not end with the row of " + at_ + " generation " +
          std::to_string(cp_.generation));
-  if (rows.back().evaluations != cp_.evaluations || rows.back().simulations != cp_.simulations)
+  // The pool's re-run comes after the last row: a finished run of stage 1 alone counts it in
+  // <state> only (a run of both stages counts it in stage 2's first row).
+  const std::uint64_t rerun_most =
+      handed_pool() ? std::uint64_t{c_.hall_of_fame} * c_.pool_trials : 0;
+  const auto counted = [&](std::uint64_t row, std::uint64_t state) {
+    return state >= row && state - row <= rerun_most;
+  };
+  if (!counted(rows.back().evaluations, cp_.evaluations) ||
+      !counted(rows.back().simulations, cp_.simulations))
     fail("<stats> last row counts " + std::to_string(rows.back().evaluations) +
          " evaluations and " + std::to_string(rows.back().simulations) + " simulations, <state> " +
          std::to_string(cp_.evaluations) + " and " + std::to_string(cp_.simulations));

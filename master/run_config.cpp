@@ -21,6 +21,8 @@ constexpr NameTable<Stage1Stop, 3> kStage1StopNames = {{{"first", Stage1Stop::Fi
                                                         {"generations", Stage1Stop::Generations}}};
 constexpr NameTable<PoolSource, 2> kPoolSourceNames = {
     {{"hall_of_fame", PoolSource::HallOfFame}, {"last_generation", PoolSource::LastGeneration}}};
+constexpr NameTable<RunStages, 2> kRunStagesNames = {
+    {{"both", RunStages::Both}, {"stage1", RunStages::Stage1}}};
 }  // namespace
 
 std::string_view stage1_stop_name(Stage1Stop s) {
@@ -29,6 +31,10 @@ std::string_view stage1_stop_name(Stage1Stop s) {
 
 std::string_view pool_source_name(PoolSource s) {
   return name_of(kPoolSourceNames, s);
+}
+
+std::string_view run_stages_name(RunStages s) {
+  return name_of(kRunStagesNames, s);
 }
 
 std::string recorded_seed_pool(const std::string& path) {
@@ -55,6 +61,13 @@ RunConfig read_run_config(const toml::table& table, const std::string& source) {
   if (!c.seed_pool.empty() && c.approach == Approach::Canonical)
     run.fail("seed_pool", "needs approach \"seeding\" or \"gt\" (canonical GP has no pool)");
   c.seed_pool = recorded_seed_pool(c.seed_pool);
+  c.stages = run.choice("stages", RunStages::Both, kRunStagesNames);
+  if (c.stages == RunStages::Stage1 && c.approach == Approach::Canonical)
+    run.fail("stages",
+             "= \"stage1\" needs approach \"seeding\" or \"gt\" (canonical GP has one "
+             "stage)");
+  if (c.stages == RunStages::Stage1 && !c.seed_pool.empty())
+    run.fail("stages", "= \"stage1\" runs stage 1, and run.seed_pool skips it: give one of them");
   c.hall_of_fame = static_cast<std::uint32_t>(
       run.integer("hall_of_fame", 10, kHallOfFameMinSize, kHallOfFameMaxSize));
   c.pool_from = run.choice("pool_from", PoolSource::HallOfFame, kPoolSourceNames);

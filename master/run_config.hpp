@@ -32,6 +32,13 @@ enum class PoolSource : std::uint8_t {
                    // rule before issue 21; a run folder written before it reads as this)
 };
 
+// Which stages a seeding or GT run runs.
+enum class RunStages : std::uint8_t {
+  Both,    // stage 1 on the plain, then stage 2 in the corridor (or stage 2 alone from a pool file)
+  Stage1,  // stage 1 alone: the run ends once it has written its pool (pool.xml), for other runs
+           // to seed their stage 2 from (an experiment's shared stage 1)
+};
+
 // The [fitness] keys are the base's (common/trial/fitness_config.hpp: the reader the report
 // shares).
 struct RunConfig : FitnessConfig {
@@ -44,6 +51,7 @@ struct RunConfig : FitnessConfig {
   double target_fitness = 120;                // a stage ends when its best reaches this
   Stage1Stop stage1_stop = Stage1Stop::Pool;  // ... or, for stage 1, as this says
   std::string seed_pool;                      // a pool file: skip stage 1 and seed stage 2 from it
+  RunStages stages = RunStages::Both;         // stage 1 alone, or both
   std::uint32_t hall_of_fame = 10;            // distinct genomes kept per stage in the hall of fame
   PoolSource pool_from = PoolSource::HallOfFame;  // where stage 1's pool comes from
   std::uint32_t pool_trials = 1;  // fresh trials each pool candidate is re-run on (HallOfFame)
@@ -82,5 +90,6 @@ std::vector<std::string> evolution_differences(const toml::table& before, const 
 
 std::string_view stage1_stop_name(Stage1Stop s);  // "first", "pool", "generations"
 std::string_view pool_source_name(PoolSource s);  // "hall_of_fame", "last_generation"
+std::string_view run_stages_name(RunStages s);    // "both", "stage1"
 
 }  // namespace snakebot

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/genome/genome.hpp"
+#include "common/genome/genome_xml.hpp"
 #include "master/gp_def.hpp"
 
 namespace snakebot {
@@ -16,5 +17,9 @@ namespace snakebot {
 // file holds fewer). InputError naming the file (and line) for an unreadable or invalid file, or
 // one that holds no genome.
 std::vector<Genome> read_seed_pool(const std::string& path, const GpDef& gp);
+
+// The same pool as records: each genome with the fitness, recorded fitness and label the file
+// gives it (what a run seeded from the file copies into its own pool.xml).
+std::vector<GenomeRecord> read_seed_pool_records(const std::string& path, const GpDef& gp);
 
 }  // namespace snakebot

@@ -23,6 +23,7 @@ std::uint32_t stage_cap(const RunConfig& config, Stage stage) {
 
 std::uint32_t run_generation_cap(const RunConfig& config) {
   if (first_stage(config) == Stage::Sensing) return stage_cap(config, Stage::Sensing);
+  if (config.stages == RunStages::Stage1) return config.stage1_generations;
   return config.stage1_generations + config.stage2_generations;
 }
 
@@ -30,7 +31,8 @@ std::uint32_t remaining_generations(const RunConfig& config, Stage stage,
                                     std::uint32_t generation) {
   const std::uint32_t cap = stage_cap(config, stage);
   std::uint32_t left = cap - 1 - std::min(cap - 1, generation);
-  if (stage == Stage::Locomotion) left += config.stage2_generations;
+  if (stage == Stage::Locomotion && config.stages == RunStages::Both)
+    left += config.stage2_generations;
   return left;
 }
 

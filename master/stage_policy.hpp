@@ -28,10 +28,11 @@ Approach stage_approach(const RunConfig& config, Stage stage);
 std::uint32_t stage_cap(const RunConfig& config, Stage stage);
 
 // The most generations a run can take, both stages counted (a run seeded from a pool file has no
-// stage 1).
+// stage 1; a run with run.stages = "stage1" no stage 2).
 std::uint32_t run_generation_cap(const RunConfig& config);
 
-// Generations still to run after `generation` of `stage`, both stages counted, at most.
+// Generations still to run after `generation` of `stage`, the stages the run runs counted, at
+// most.
 std::uint32_t remaining_generations(const RunConfig& config, Stage stage, std::uint32_t generation);
 
 // The terrain of generation 0 of `stage`: rough only in stage 2 with curriculum "always rough".

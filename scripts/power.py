@@ -510,15 +510,24 @@ def build_scenarios(args, pilot):
         if not sd > 0:
             raise InputError("the pilot has no arm with >= 2 finished runs: no spread to measure")
         add("pilot-pooled", "pilot pooled sd", sd, sd, Shape.TRUNCATED_NORMAL)
-        per_arm = []
+        found = ', '.join(sorted({g[1] for g in pilot.groups}))
+        per_arm = {}
         for arm in (a, b):
             s, df = pooled_sd([v for _, v in pilot.arm_values(arm)])
-            if df == 0 or not s > 0:
-                raise InputError(f"the pilot has no folder with >= 2 finished runs of arm {arm!r} "
-                                 f"(arms found: {', '.join(sorted({g[1] for g in pilot.groups}))}); "
-                                 "choose other --arms")
-            per_arm.append(s)
-        add("pilot-per-arm", "pilot per-arm sds", *per_arm, Shape.TRUNCATED_NORMAL)
+            if df > 0 and s > 0:
+                per_arm[arm] = s
+        if len(per_arm) == 2:
+            add("pilot-per-arm", "pilot per-arm sds", per_arm[a], per_arm[b],
+                Shape.TRUNCATED_NORMAL)
+        elif per_arm:
+            # One compared arm found and the other not: a misspelt name, most likely.
+            missing = b if a in per_arm else a
+            raise InputError(f"the pilot has no folder with >= 2 finished runs of arm {missing!r} "
+                             f"(arms found: {found}); choose other --arms")
+        else:
+            # A pilot of other arms only (the calibration: canonical GP alone): its spread, pooled.
+            pilot.notes.append(f"no per-arm scenario: the pilot has neither {a!r} nor {b!r} "
+                               f"(arms found: {found}); its pooled spread stands for both")
         add("pilot-shape", "pilot pooled sd, pilot shape", sd, sd, Shape.PILOT_EMPIRICAL,
             pilot_residuals(pilot))
     return out

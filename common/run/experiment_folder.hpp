@@ -16,6 +16,10 @@ namespace snakebot {
 // The experiment folder's copy of its design (written by `snakebot experiment`).
 inline constexpr const char* kExperimentDesignFile = "experiment.toml";
 
+// The folder of an experiment's shared stage-1 runs (DIR/stage1/run-NN), which no arm may be
+// named.
+inline constexpr const char* kSharedStage1Folder = "stage1";
+
 // Zero-padded run folder name, "run-07".
 std::string run_folder_name(int run);
 // NN of a folder named "run-NN" (digits only), else nothing.

@@ -69,15 +69,15 @@ std::string seconds_text(double s) {
   return text;
 }
 
-InputError folder_in_use(const fs::path& dir, const std::string& path, const LockHolder& h,
-                         const std::string& exiting_note) {
+FolderInUse folder_in_use(const fs::path& dir, const std::string& path, const LockHolder& h,
+                          const std::string& exiting_note) {
   const std::string holder = h.pid.empty() ? "another snakebot process"
                                            : "snakebot process " + h.pid + " on " + excerpt(h.host);
-  return InputError(dir.string() + ": in use by " + holder + " (it holds " + path + ")" +
-                    exiting_note +
-                    "; a run folder takes one snakebot process at a time: wait for it to end, "
-                    "or stop it (kill -TERM " +
-                    (h.pid.empty() ? std::string("PID") : h.pid) + ") and resume");
+  return FolderInUse(dir.string() + ": in use by " + holder + " (it holds " + path + ")" +
+                     exiting_note +
+                     "; a run folder takes one snakebot process at a time: wait for it to end, "
+                     "or stop it (kill -TERM " +
+                     (h.pid.empty() ? std::string("PID") : h.pid) + ") and resume");
 }
 
 }  // namespace

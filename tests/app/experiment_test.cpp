@@ -199,10 +199,35 @@ TEST(Experiment, EstimatePrintsEachArmsEvaluationsAndWritesNothing) {
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
 }
 
+// build.txt lists the builds (commits) that ran the folder; another build is refused unless
+// --other-build, which adds it.
+TEST(Experiment, TheFolderRecordsItsBuildAndRefusesAnotherUnlessTold) {
+  const std::string out = scratch_dir("experiment_build") + "/exp";
+  const std::string cmd = "experiment --config " + kSmokeExperiment + " --out " + out + " --task 0";
+  ASSERT_EQ(run_command(snakebot_command(cmd)).exit_code, 0);
+  const std::string version = run_command(snakebot_command("version")).output;
+  const std::size_t at = version.find("commit: ");
+  ASSERT_NE(at, std::string::npos) << version;
+  const std::string commit = version.substr(at + 8, version.find('\n', at) - at - 8);
+  EXPECT_EQ(slurp(out + "/build.txt"), "commit " + commit + "\n");
+  spit(out + "/build.txt", "commit 0123abc\n");
+  const CommandResult other = run_command(snakebot_command(cmd));
+  EXPECT_EQ(other.exit_code, 2);
+  EXPECT_THAT(other.output, HasSubstr("build.txt: this experiment was run by a build of another "
+                                      "commit (commit 0123abc; this is commit " +
+                                      commit));
+  EXPECT_THAT(other.output, HasSubstr("pass --other-build"));
+  EXPECT_EQ(slurp(out + "/build.txt"), "commit 0123abc\n");
+  const CommandResult told = run_command(snakebot_command(cmd + " --other-build"));
+  EXPECT_EQ(told.exit_code, 0) << told.output;
+  EXPECT_EQ(slurp(out + "/build.txt"), "commit 0123abc\ncommit " + commit + "\n");
+  EXPECT_EQ(run_command(snakebot_command(cmd)).exit_code, 0);
+}
+
 // The shipped designs read, and list the tasks a cluster submission would queue (a dry run).
 TEST(Experiment, TheShippedDesignsListTheirTasks) {
   const std::string out = scratch_dir("experiment_designs");
-  for (const auto& [design, tasks] : {std::pair{"paper.toml", 152}, std::pair{"mid.toml", 100}}) {
+  for (const auto& [design, tasks] : {std::pair{"paper.toml", 114}, std::pair{"mid.toml", 100}}) {
     const CommandResult r =
         run_command(snakebot_command("experiment --config " + std::string(SNAKEBOT_SOURCE_DIR) +
                                      "/configs/" + design + " --out " + out + "/x --list-tasks"));
@@ -211,7 +236,7 @@ TEST(Experiment, TheShippedDesignsListTheirTasks) {
     for (char c : r.output)
       lines += c == '\n';
     EXPECT_EQ(lines, tasks) << design;
-    EXPECT_THAT(r.output, HasSubstr(" gt-literal 0 ")) << design;
+    EXPECT_THAT(r.output, HasSubstr(" gt 0 ")) << design;
   }
   EXPECT_FALSE(fs::exists(out + "/x"));
 }

@@ -278,5 +278,62 @@ TEST(EvolutionPool, TheHallOfFameIsReRunAndTheBestOfTheReRunFormThePool) {
     fs::remove_all(d);
 }
 
+// run.stages = "stage1" ends the run with stage 1 and its pool; a run seeded from that pool with
+// the same seed then runs the stage 2 the whole run would have run: splitting a run at its pool
+// changes nothing but the counters.
+TEST(EvolutionStages, AStage1RunEndsWithItsPoolAndItsSplitRunsAsTheWhole) {
+  const std::vector<std::string> sets = {"run.pool_from=\"hall_of_fame\"", "run.pool_trials=2"};
+  const std::string whole = scratch("stages_whole");
+  FakeEvaluator whole_runner;
+  ASSERT_EQ(start_run(config(sets), whole, whole_runner), EvolveOutcome::Finished);
+
+  std::vector<std::string> stage1_sets = sets;
+  stage1_sets.push_back("run.stages=\"stage1\"");
+  const RunConfig stage1_config = config(stage1_sets);
+  const std::string stage1 = scratch("stages_stage1");
+  FakeEvaluator stage1_runner;
+  ASSERT_EQ(start_run(stage1_config, stage1, stage1_runner), EvolveOutcome::Finished);
+  ASSERT_EQ(stage1_runner.batches.size(), 5u);  // 4 generations + the pool's re-run
+  EXPECT_EQ(slurp(stage1 + "/pool.xml"), slurp(whole + "/pool.xml"));
+  const RunFolder s1 = read_run_folder(stage1);
+  ASSERT_TRUE(s1.finished()) << s1.problem;
+  EXPECT_EQ(s1.summary->stage, Stage::Locomotion);
+  EXPECT_EQ(s1.summary->generation, 3u);
+  EXPECT_EQ(s1.rows.size(), 4u);
+  for (const StatsRow& row : s1.rows)
+    EXPECT_EQ(row.stage, Stage::Locomotion);
+  const std::string log = slurp(stage1 + "/log.txt");
+  EXPECT_THAT(log, HasSubstr("run.stages = \"stage1\": the run ends with stage 1"));
+  EXPECT_THAT(log, HasSubstr("finished at stage 1 generation 3 (its last: run.stage1_generations"));
+  // Resumed, a finished stage-1 run stays finished.
+  FakeEvaluator again;
+  ASSERT_EQ(continue_run(stage1_config, stage1, again, CheckpointFallback::Never),
+            EvolveOutcome::Finished);
+  EXPECT_TRUE(again.batches.empty());
+
+  std::vector<std::string> seeded_sets = sets;
+  seeded_sets.push_back("run.seed_pool=\"" + stage1 + "/pool.xml\"");
+  const std::string seeded = scratch("stages_seeded");
+  FakeEvaluator seeded_runner;
+  ASSERT_EQ(start_run(config(seeded_sets), seeded, seeded_runner), EvolveOutcome::Finished);
+  const RunFolder w = read_run_folder(whole);
+  const RunFolder s2 = read_run_folder(seeded);
+  ASSERT_EQ(w.rows.size(), s1.rows.size() + s2.rows.size());
+  for (std::size_t k = 0; k < w.rows.size(); ++k) {
+    const StatsRow& a = w.rows[k];
+    const StatsRow& b = k < s1.rows.size() ? s1.rows[k] : s2.rows[k - s1.rows.size()];
+    EXPECT_EQ(a.stage, b.stage) << k;
+    EXPECT_EQ(a.generation, b.generation) << k;
+    EXPECT_EQ(a.best, b.best) << k;
+    EXPECT_EQ(a.mean, b.mean) << k;
+    EXPECT_EQ(a.median, b.median) << k;
+    EXPECT_EQ(a.terrain, b.terrain) << k;
+  }
+  EXPECT_EQ(w.summary->evaluations, s1.summary->evaluations + s2.summary->evaluations);
+  EXPECT_EQ(slurp(whole + "/best.xml"), slurp(seeded + "/best.xml"));
+  for (const std::string& d : {whole, stage1, seeded})
+    fs::remove_all(fs::path(d).parent_path());
+}
+
 }  // namespace
 }  // namespace snakebot

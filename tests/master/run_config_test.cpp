@@ -140,6 +140,19 @@ TEST(RunConfig, RefusalsNameTheKeyAndTheLine) {
   // Canonical GP has no stage 1, so it has no pool to start from.
   EXPECT_THAT(error_of("[run]\napproach = \"canonical\"\nseed_pool = \"p.xml\"\n"),
               HasSubstr("canonical GP has no pool"));
+  // A run of stage 1 alone has a stage 1, and makes the pool it would otherwise be given.
+  EXPECT_THAT(error_of("[run]\napproach = \"canonical\"\nstages = \"stage1\"\n"),
+              HasSubstr("\"run.stages\" = \"stage1\" needs approach \"seeding\" or \"gt\""));
+  EXPECT_THAT(error_of("[run]\napproach = \"gt\"\nstages = \"stage1\"\nseed_pool = \"p.xml\"\n"),
+              HasSubstr("run.seed_pool skips it: give one of them"));
+  EXPECT_THAT(error_of("[run]\nstages = \"stage2\"\n"),
+              HasSubstr("must be one of both, stage1, not \"stage2\""));
+}
+
+TEST(RunConfig, StagesDefaultToBoth) {
+  EXPECT_EQ(from_text("").stages, RunStages::Both);
+  EXPECT_EQ(from_text("[run]\nstages = \"stage1\"\n").stages, RunStages::Stage1);
+  EXPECT_THAT(format_toml(from_text("").effective), HasSubstr("stages = 'both'"));
 }
 
 // An empty config would run every default (a paper-size run): refused, with or without --set.

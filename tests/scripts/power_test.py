@@ -280,6 +280,15 @@ class CommandLine(unittest.TestCase):
         self.assert_bad([os.path.join(LAPTOP, "n1"), "--arms", "gt,literal", "--means", "90,70"],
                         "arm 'literal'", "arms found: canonical, gt, seeding")
 
+    def test_a_pilot_of_other_arms_gives_its_pooled_spread(self):
+        # The calibration's way: canonical runs alone give the spread for gt against seeding.
+        r = run_script(os.path.join(LAPTOP, "n1"), "--arms", "literal,other", "--means", "90,70",
+                       "--replicates", "200", "--n-min", "5", "--n-max", "6")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("no per-arm scenario: the pilot has neither 'literal' nor 'other'", r.stdout)
+        self.assertIn("(a) pilot pooled sd ", r.stdout)
+        self.assertNotIn("per-arm sds", r.stdout)
+
 
 if __name__ == "__main__":
     unittest.main(verbosity=1)
