@@ -13,6 +13,36 @@ double normal_upper_tail(double z) {
   return 0.5 * std::erfc(z / std::sqrt(2.0));
 }
 
+double normal_upper_quantile(double tail) {
+  if (!(tail > 0.0 && tail < 1.0))
+    throw InternalError("normal_upper_quantile: the tail must be in (0, 1)");
+  // Q is decreasing: bisection to the last bit is simple and exact enough (Q(±40) is 0 or 1).
+  double low = -40.0, high = 40.0;
+  for (int i = 0; i < 200 && high - low > 0.0; ++i) {
+    const double mid = 0.5 * (low + high);
+    if (mid == low || mid == high) break;
+    (normal_upper_tail(mid) > tail ? low : high) = mid;
+  }
+  return 0.5 * (low + high);
+}
+
+std::vector<double> holm_adjust(std::span<const double> p_values) {
+  const std::size_t m = p_values.size();
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return p_values[a] < p_values[b]; });
+  std::vector<double> adjusted(m, 1.0);
+  // The running maximum keeps the adjusted values in the raw values' order (step-down).
+  double running = 0.0;
+  for (std::size_t j = 0; j < m; ++j) {
+    const double scaled = std::min(1.0, static_cast<double>(m - j) * p_values[order[j]]);
+    running = std::max(running, scaled);
+    adjusted[order[j]] = running;
+  }
+  return adjusted;
+}
+
 namespace {
 
 // Counts of the arrangements of m x's and n y's by their U (pairs x > y), u = 0 .. m·n, through
@@ -45,6 +75,11 @@ std::vector<double> u_distribution(int m, int n) {
 }
 
 }  // namespace
+
+std::vector<double> mann_whitney_null_counts(int m, int n) {
+  if (m < 1 || n < 1) throw InternalError("mann_whitney_null_counts: both sizes must be ≥ 1");
+  return u_distribution(m, n);
+}
 
 MannWhitneyResult mann_whitney_u(std::span<const double> x, std::span<const double> y) {
   if (x.empty() || y.empty())

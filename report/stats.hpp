@@ -1,5 +1,6 @@
-// The statistics of the report: sample summaries, the two-sided Mann–Whitney U test and Koza's
-// computational effort. Pure functions of their inputs; no I/O.
+// The statistics of the report: sample summaries, the two-sided Mann–Whitney U test, Holm's
+// adjustment of a family of p-values and Koza's computational effort. Pure functions of their
+// inputs; no I/O. The paired test and the effect sizes: paired_stats.hpp, effect_size.hpp.
 #pragma once
 
 #include <optional>
@@ -32,8 +33,19 @@ inline constexpr int kMannWhitneyExactLimit = 50;
 // (InternalError otherwise).
 MannWhitneyResult mann_whitney_u(std::span<const double> x, std::span<const double> y);
 
+// The exact null distribution of U for samples of m and n values without ties: entry u
+// (0 .. m·n) counts the C(m + n, m) arrangements with U = u. Exact in doubles for m, n ≤ 50.
+std::vector<double> mann_whitney_null_counts(int m, int n);
+
 // Standard normal upper tail Q(z) = P(Z > z).
 double normal_upper_tail(double z);
+// Its inverse: the z with Q(z) = tail, for tail in (0, 1) (InternalError otherwise).
+double normal_upper_quantile(double tail);
+
+// Holm's step-down adjustment of a family of p-values, in the input's order: the i-th smallest
+// p becomes max over j ≤ i of min(1, (m − j + 1) · p_(j)) (m tests), so the adjusted values keep
+// the raw ones' order and are ≤ 1. Rejecting where adjusted p ≤ α keeps the family-wise error ≤ α.
+std::vector<double> holm_adjust(std::span<const double> p_values);
 
 // Koza's computational effort from a set of runs.
 struct EffortResult {

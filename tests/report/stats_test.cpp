@@ -88,6 +88,40 @@ TEST(MannWhitney, ExactTailAgreesWithTheNormalApproximationForLargerSamples) {
   EXPECT_LT(exact.p_value, 0.05);
 }
 
+TEST(MannWhitney, NullCountsAreTheArrangementsByU) {
+  // 3 against 3: C(6, 3) = 20 arrangements, U = 0 .. 9, symmetric (counted by hand).
+  const std::vector<double> counts = mann_whitney_null_counts(3, 3);
+  EXPECT_EQ(counts, (std::vector<double>{1, 1, 2, 3, 3, 3, 3, 2, 1, 1}));
+  EXPECT_DOUBLE_EQ(mann_whitney_null_counts(2, 5)[5], mann_whitney_null_counts(5, 2)[5]);
+  EXPECT_THROW(mann_whitney_null_counts(0, 3), InternalError);
+}
+
+TEST(NormalUpperQuantile, InvertsTheUpperTail) {
+  EXPECT_NEAR(normal_upper_quantile(0.025), 1.959963984540054, 1e-12);  // the 97.5% quantile
+  EXPECT_NEAR(normal_upper_quantile(0.5), 0.0, 1e-12);
+  EXPECT_NEAR(normal_upper_quantile(0.975), -1.959963984540054, 1e-12);
+  EXPECT_NEAR(normal_upper_tail(normal_upper_quantile(1e-9)), 1e-9, 1e-20);
+  EXPECT_THROW(normal_upper_quantile(0.0), InternalError);
+  EXPECT_THROW(normal_upper_quantile(1.0), InternalError);
+}
+
+TEST(Holm, StepDownIsMonotoneCappedAndInInputOrder) {
+  // By hand, sorted 0.005, 0.01, 0.03, 0.04 times 4, 3, 2, 1: 0.02, 0.03, 0.06, 0.04; the running
+  // maximum makes the last 0.06 (not 0.04): the adjusted values keep the raw values' order.
+  const std::vector<double> p = {0.03, 0.04, 0.01, 0.005};
+  const std::vector<double> adjusted = holm_adjust(p);
+  ASSERT_EQ(adjusted.size(), 4u);
+  EXPECT_DOUBLE_EQ(adjusted[0], 0.06);
+  EXPECT_DOUBLE_EQ(adjusted[1], 0.06);
+  EXPECT_DOUBLE_EQ(adjusted[2], 0.03);
+  EXPECT_DOUBLE_EQ(adjusted[3], 0.02);
+  // Capped at 1; equal p-values get equal adjusted values; one test is its own family.
+  EXPECT_EQ(holm_adjust(std::vector<double>{0.6, 0.5}), (std::vector<double>{1.0, 1.0}));
+  EXPECT_EQ(holm_adjust(std::vector<double>{0.02, 0.02}), (std::vector<double>{0.04, 0.04}));
+  EXPECT_EQ(holm_adjust(std::vector<double>{0.3}), (std::vector<double>{0.3}));
+  EXPECT_TRUE(holm_adjust(std::vector<double>{}).empty());
+}
+
 TEST(ComputationalEffort, KozaFormulaOnAWorkedExample) {
   // 10 runs, M = 500, successes at generations 3, 5, 5, 8. P = 0.1 from i = 3 (R = 44),
   // 0.3 from i = 5 (R = 13), 0.4 from i = 8 (R = 10): I(3) = 88000, I(5) = 39000,
