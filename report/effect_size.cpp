@@ -95,9 +95,9 @@ ShiftEstimate interval_from(const std::vector<double>& values, const std::vector
     if (k >= 1) achieved = level_at(k);
   }
   if (k < 1) {
-    e.no_interval = "too few runs for a " + percent(level) +
-                    " interval: the widest one, from the " + "smallest to the largest " + what +
-                    ", has a confidence of " + percent(std::max(0.0, widest));
+    e.no_interval = std::string("too few runs for ") + percent(level) +
+                    ": the widest interval (smallest to largest " + what + ") has " +
+                    percent(std::max(0.0, widest));
     return e;
   }
   const auto rank = static_cast<std::size_t>(k);

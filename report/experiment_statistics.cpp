@@ -29,10 +29,83 @@ std::vector<double> finished_robust(const ArmRuns& a, const std::vector<RunRobus
   return v;
 }
 
+// The metric's value of each finished run that has one, with its run index, in run order.
+std::vector<std::pair<int, double>> indexed_values(const ArmRuns& a, PairMetric metric,
+                                                   const std::vector<RunRobustValue>& robust) {
+  std::vector<std::pair<int, double>> v;
+  for (const RunFolder& r : a.runs) {
+    if (!r.finished()) continue;
+    if (metric == PairMetric::BestOfRun) {
+      v.emplace_back(r.index, r.summary->best_fitness);
+      continue;
+    }
+    for (const RunRobustValue& x : robust)
+      if (x.approach == a.name && x.run == r.index) v.emplace_back(r.index, x.mean);
+  }
+  return v;
+}
+
+// Whether both arms are in the design's shared_stage1: run i of each starts from stage-1 run i.
+bool shares_stage1(const std::optional<DesignedRuns>& design, const std::string& a,
+                   const std::string& b) {
+  if (!design) return false;
+  const auto in = [&](const std::string& arm) {
+    return std::find(design->shared_stage1.begin(), design->shared_stage1.end(), arm) !=
+           design->shared_stage1.end();
+  };
+  return in(a) && in(b);
+}
+
+// The test of one pair on one metric, or nothing if a side has no value (paired: no common run).
+std::optional<PairTest> pair_test(PairMetric metric, const std::string& a_name,
+                                  const std::vector<std::pair<int, double>>& a_values,
+                                  const std::string& b_name,
+                                  const std::vector<std::pair<int, double>>& b_values,
+                                  PairTestKind kind) {
+  PairTest t;
+  t.metric = metric;
+  t.a = a_name;
+  t.b = b_name;
+  t.test = kind;
+  std::vector<double> a, b;
+  if (kind == PairTestKind::WilcoxonSignedRank) {
+    // Run i against run i: only the runs with the value in both arms.
+    for (const auto& [index, value] : a_values)
+      for (const auto& [other, other_value] : b_values)
+        if (other == index) {
+          a.push_back(value);
+          b.push_back(other_value);
+        }
+  } else {
+    for (const auto& v : a_values)
+      a.push_back(v.second);
+    for (const auto& v : b_values)
+      b.push_back(v.second);
+  }
+  if (a.empty() || b.empty()) return std::nullopt;
+  t.n_a = static_cast<int>(a.size());
+  t.n_b = static_cast<int>(b.size());
+  if (kind == PairTestKind::WilcoxonSignedRank) {
+    t.wilcoxon = wilcoxon_signed_rank(a, b);
+    t.p_value = t.wilcoxon->p_value;
+    t.shift = hodges_lehmann_paired(a, b, kShiftConfidence);
+  } else {
+    t.mann_whitney = mann_whitney_u(a, b);
+    t.p_value = t.mann_whitney->p_value;
+    t.shift = hodges_lehmann_two_sample(a, b, kShiftConfidence);
+  }
+  t.a12 = vargha_delaney_a12(a, b);
+  return t;
+}
+
 }  // namespace
 
 std::string_view metric_name(PairMetric m) {
   return m == PairMetric::Robust ? "robust" : "best_of_run";
+}
+
+std::string_view test_name(PairTestKind k) {
+  return k == PairTestKind::WilcoxonSignedRank ? "wilcoxon_signed_rank" : "mann_whitney";
 }
 
 int stage1_generations(const RunFolder& run) {
@@ -129,20 +202,30 @@ std::vector<ApproachStatistics> table2(const ExperimentFolder& ex, const ReportO
 }
 
 std::vector<PairTest> pairwise_tests(const ExperimentFolder& ex,
-                                     const std::vector<RunRobustValue>& robust) {
+                                     const std::vector<RunRobustValue>& robust,
+                                     const std::optional<DesignedRuns>& design) {
   std::vector<PairTest> out;
-  for (const PairMetric metric : {PairMetric::BestOfRun, PairMetric::Robust})
+  for (const PairMetric metric : {PairMetric::BestOfRun, PairMetric::Robust}) {
+    const std::size_t family_start = out.size();
     for (std::size_t i = 0; i < ex.arms.size(); ++i)
       for (std::size_t j = i + 1; j < ex.arms.size(); ++j) {
-        const auto values = [&](const ArmRuns& r) {
-          return metric == PairMetric::Robust ? finished_robust(r, robust) : finished_best(r);
-        };
-        const std::vector<double> a = values(ex.arms[i]);
-        const std::vector<double> b = values(ex.arms[j]);
-        if (a.empty() || b.empty()) continue;
-        out.push_back({metric, ex.arms[i].name, ex.arms[j].name, static_cast<int>(a.size()),
-                       static_cast<int>(b.size()), mann_whitney_u(a, b)});
+        const ArmRuns& a = ex.arms[i];
+        const ArmRuns& b = ex.arms[j];
+        const PairTestKind kind = shares_stage1(design, a.name, b.name)
+                                      ? PairTestKind::WilcoxonSignedRank
+                                      : PairTestKind::MannWhitney;
+        if (auto t = pair_test(metric, a.name, indexed_values(a, metric, robust), b.name,
+                               indexed_values(b, metric, robust), kind))
+          out.push_back(std::move(*t));
       }
+    // Holm over the metric's pairs: each metric is its own family of comparisons.
+    std::vector<double> p;
+    for (std::size_t k = family_start; k < out.size(); ++k)
+      p.push_back(out[k].p_value);
+    const std::vector<double> adjusted = holm_adjust(p);
+    for (std::size_t k = family_start; k < out.size(); ++k)
+      out[k].p_holm = adjusted[k - family_start];
+  }
   return out;
 }
 

@@ -1,6 +1,7 @@
 // The statistics of an experiment's Table 2: per approach the best-of-run summary, the successes
-// and Koza's computational effort over its finished runs; Mann–Whitney U tests between every pair
-// of approaches; the runs counted against the design.
+// and Koza's computational effort over its finished runs; a test between every pair of approaches
+// (Wilcoxon signed-rank for arms that share stage 1, else Mann–Whitney U) with Holm's adjustment,
+// A12 and the Hodges–Lehmann shift; the runs counted against the design.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +12,8 @@
 #include <vector>
 
 #include "common/run/run_folder.hpp"
+#include "report/effect_size.hpp"
+#include "report/paired_stats.hpp"
 #include "report/report_options.hpp"
 #include "report/robustness.hpp"
 #include "report/stats.hpp"
@@ -44,20 +47,36 @@ struct ApproachStatistics {
   int robust_trials = 0;  // K, the unseen trials per genome (0 without robust values)
 };
 
-// Which per-run value a Mann–Whitney test compares.
+// Which per-run value a pairwise test compares.
 enum class PairMetric : std::uint8_t {
   BestOfRun,  // summary.json best_fitness (the paper's metric)
   Robust,     // the best genome's mean fitness over the K unseen trials
 };
 std::string_view metric_name(PairMetric m);  // "best_of_run", "robust"
 
+// The test a pair of approaches gets.
+enum class PairTestKind : std::uint8_t {
+  MannWhitney,         // two independent samples: the arms' finished runs
+  WilcoxonSignedRank,  // paired: both arms share stage 1, run i of one against run i of the other
+};
+std::string_view test_name(PairTestKind k);  // "mann_whitney", "wilcoxon_signed_rank"
+
+// The confidence level of the Hodges–Lehmann intervals in the report.
+inline constexpr double kShiftConfidence = 0.95;
+
 struct PairTest {
   PairMetric metric = PairMetric::BestOfRun;
   std::string a;
   std::string b;
-  int n_a = 0;
+  int n_a = 0;  // the values of a compared (paired: the pairs, n_a = n_b)
   int n_b = 0;
-  MannWhitneyResult test;
+  PairTestKind test = PairTestKind::MannWhitney;
+  std::optional<MannWhitneyResult> mann_whitney;  // set when test is MannWhitney
+  std::optional<WilcoxonResult> wilcoxon;         // set when test is WilcoxonSignedRank
+  double p_value = 1.0;                           // two-sided, of the test used
+  double p_holm = 1.0;  // Holm-adjusted over the pairs of the same metric (one family per metric)
+  double a12 = 0.5;     // Vargha–Delaney A12 of a over b: P(a > b) + ½ P(a = b)
+  ShiftEstimate shift;  // Hodges–Lehmann shift of a − b (paired: of the run differences)
 };
 
 // The number of stage-1 generations in a run's stats.csv.
@@ -71,9 +90,13 @@ std::optional<int> success_generation(const RunFolder& run, double threshold);
 // report's re-evaluation) fills the robust rows of the finished runs it covers.
 std::vector<ApproachStatistics> table2(const ExperimentFolder& ex, const ReportOptions& options,
                                        const std::vector<RunRobustValue>& robust = {});
-// Mann–Whitney U between every pair of approaches with at least one finished run each, on
-// best-of-run fitness; then, for the pairs with robust values on both sides, on the robust value.
+// A test between every pair of approaches with values on both sides, on best-of-run fitness; then,
+// for the pairs with robust values on both sides, on the robust value. Two arms both in the
+// design's shared_stage1 are paired: Wilcoxon signed-rank over the runs (matched by index) that
+// have the value in both; any other pair: Mann–Whitney U over each arm's finished runs. Each test
+// has its p Holm-adjusted within its metric, A12 and the Hodges–Lehmann shift at kShiftConfidence.
 std::vector<PairTest> pairwise_tests(const ExperimentFolder& ex,
-                                     const std::vector<RunRobustValue>& robust = {});
+                                     const std::vector<RunRobustValue>& robust = {},
+                                     const std::optional<DesignedRuns>& design = std::nullopt);
 
 }  // namespace snakebot::report

@@ -23,13 +23,15 @@ ReportResult count_runs(const ExperimentFolder& ex, const std::optional<Designed
   return result;
 }
 
-// table2.csv, mann_whitney.csv, effort.csv and runs.csv.
+// table2.csv, pairwise_tests.csv, effort.csv and runs.csv.
 void write_statistics_csvs(const fs::path& out_dir, const ExperimentFolder& ex,
                            const ReportOptions& options,
                            const std::vector<ApproachStatistics>& stats,
                            const std::vector<PairTest>& tests) {
   write_text_file(out_dir / "table2.csv", table2_csv(stats));
-  write_text_file(out_dir / "mann_whitney.csv", pairwise_csv(tests));
+  write_text_file(out_dir / "pairwise_tests.csv", pairwise_csv(tests));
+  // The name of this file before it held the paired tests: a stale copy would contradict it.
+  fs::remove(out_dir / "mann_whitney.csv");
   write_text_file(out_dir / "effort.csv", effort_csv(stats));
   write_text_file(out_dir / "runs.csv", runs_csv(ex, options));
 }
@@ -51,7 +53,7 @@ std::string report_page(const ExperimentFolder& ex, const ReportOptions& options
   std::string md = report_heading(ex);
   md += partial_experiment_markdown(ex, options.design, missing);
   md += table2_section(stats, options, re_evaluated, extras.robustness_note);
-  md += mann_whitney_section(tests);
+  md += pairwise_section(tests);
   md += figure5_section(figure5, options);
   md += best_genomes_section(ex, extras.best_genomes, options);
   md += figure6_section(extras);
@@ -71,7 +73,7 @@ ReportResult write_report(const ExperimentFolder& found, const fs::path& out_dir
   const std::vector<RunRobustValue> robust =
       robust_values(extras.robustness_genomes, extras.robustness_fitness);
   const std::vector<ApproachStatistics> stats = table2(ex, options, robust);
-  const std::vector<PairTest> tests = pairwise_tests(ex, robust);
+  const std::vector<PairTest> tests = pairwise_tests(ex, robust, options.design);
   const std::vector<std::pair<std::string, int>> missing = missing_runs(ex, options.design);
 
   ReportResult result = count_runs(ex, options.design, missing);

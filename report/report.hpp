@@ -1,6 +1,7 @@
-// The experiment report: Table 2 (best-of-run statistics, Mann–Whitney U tests, computational
-// effort), Figure 5 (convergence) and, when the caller supplies them, Figure 6 and the robustness
-// table. Writes DIR/report/report.md with a CSV beside every table and PNGs via gnuplot.
+// The experiment report: Table 2 (best-of-run statistics, pairwise tests with effect sizes,
+// computational effort), Figure 5 (convergence) and, when the caller supplies them, Figure 6 and
+// the robustness table. Writes DIR/report/report.md with a CSV beside every table and PNGs via
+// gnuplot.
 //
 // Its parts: the options (report_options.hpp), what simulation adds (report_extras.hpp), the
 // statistics (experiment_statistics.hpp), the CSV files (report_csv.hpp), the page's sections

@@ -38,15 +38,42 @@ std::string table2_csv(const std::vector<ApproachStatistics>& rows) {
 }
 
 std::string pairwise_csv(const std::vector<PairTest>& tests) {
-  std::string s = "metric,approach_a,approach_b,n_a,n_b,u_a,u_b,z,p_two_sided,method,ties\n";
-  char buf[512];
+  std::string s =
+      "metric,approach_a,approach_b,test,n_a,n_b,u_a,u_b,w_plus,w_minus,zero_differences,z,"
+      "p_two_sided,method,ties,p_holm,a12,shift,shift_lower,shift_upper,shift_confidence,"
+      "shift_achieved_confidence,shift_method\n";
+  const auto number = [](double v) { return fmt("%.17g", v); };
   for (const auto& t : tests) {
-    std::snprintf(buf, sizeof buf, "%s,%s,%s,%d,%d,%.17g,%.17g,%.17g,%.17g,%s,%d\n",
-                  std::string(metric_name(t.metric)).c_str(), t.a.c_str(), t.b.c_str(), t.n_a,
-                  t.n_b, t.test.u_x, t.test.u_y, t.test.z, t.test.p_value,
-                  t.test.method == MannWhitneyMethod::Exact ? "exact" : "normal",
-                  t.test.ties ? 1 : 0);
-    s += buf;
+    // The statistics of the test used; the other test's cells stay empty.
+    std::string u_a, u_b, w_plus, w_minus, zeros, method;
+    double z = 0.0;
+    bool ties = false;
+    if (const auto& u = t.mann_whitney) {
+      u_a = number(u->u_x);
+      u_b = number(u->u_y);
+      z = u->z;
+      ties = u->ties;
+      method = u->method == MannWhitneyMethod::Exact ? "exact" : "normal";
+    } else if (const auto& w = t.wilcoxon) {
+      w_plus = number(w->w_plus);
+      w_minus = number(w->w_minus);
+      zeros = std::to_string(w->zero_differences);
+      z = w->z;
+      ties = w->ties;
+      method = w->method == WilcoxonMethod::Exact                 ? "exact"
+               : w->method == WilcoxonMethod::NormalApproximation ? "normal"
+                                                                  : "no_difference";
+    }
+    const ShiftEstimate& h = t.shift;
+    s += std::string(metric_name(t.metric)) + "," + t.a + "," + t.b + "," +
+         std::string(test_name(t.test)) + "," + std::to_string(t.n_a) + "," +
+         std::to_string(t.n_b) + "," + u_a + "," + u_b + "," + w_plus + "," + w_minus + "," +
+         zeros + "," + number(z) + "," + number(t.p_value) + "," + method + "," +
+         (ties ? "1" : "0") + "," + number(t.p_holm) + "," + number(t.a12) + "," +
+         number(h.estimate) + "," + (h.interval ? number(h.interval->lower) : "") + "," +
+         (h.interval ? number(h.interval->upper) : "") + "," + number(h.nominal_level) + "," +
+         (h.interval ? number(h.interval->achieved_level) : "") + "," +
+         (h.method == IntervalMethod::Exact ? "exact" : "normal") + "\n";
   }
   return s;
 }

@@ -1,4 +1,4 @@
-// The CSV files beside the experiment report's tables, as text: Table 2, the Mann–Whitney tests,
+// The CSV files beside the experiment report's tables, as text: Table 2, the pairwise tests,
 // the effort curves, every run, and the robustness re-runs' trials.
 #pragma once
 
@@ -14,7 +14,8 @@ namespace snakebot::report {
 
 // table2.csv: a row per approach, full precision (%.17g); empty cells where a value is unknown.
 std::string table2_csv(const std::vector<ApproachStatistics>& rows);
-// mann_whitney.csv: a row per test, best-of-run tests first.
+// pairwise_tests.csv (mann_whitney.csv before the paired tests): a row per pair and metric,
+// best-of-run first; empty cells for the other test's statistics and a missing interval.
 std::string pairwise_csv(const std::vector<PairTest>& tests);
 // effort.csv: per approach and generation, P(M, i) and I(M, i, z).
 std::string effort_csv(const std::vector<ApproachStatistics>& rows);

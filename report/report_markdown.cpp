@@ -23,8 +23,49 @@ std::string effort_text(const ApproachStatistics& s) {
          ", R = " + std::to_string(s.effort.runs_needed) + ")";
 }
 
-const char* method_name(MannWhitneyMethod m) {
-  return m == MannWhitneyMethod::Exact ? "exact" : "normal approx.";
+// The test and how its p was obtained: "Mann–Whitney, exact", "signed-rank, normal approx., ties".
+std::string test_text(const PairTest& t) {
+  if (t.wilcoxon) {
+    const WilcoxonResult& w = *t.wilcoxon;
+    const char* method = w.method == WilcoxonMethod::Exact                 ? "exact"
+                         : w.method == WilcoxonMethod::NormalApproximation ? "normal approx."
+                                                                           : "no difference";
+    return std::string("signed-rank, ") + method + (w.ties ? ", ties" : "");
+  }
+  const MannWhitneyResult& u = *t.mann_whitney;
+  return std::string("Mann–Whitney, ") +
+         (u.method == MannWhitneyMethod::Exact ? "exact" : "normal approx.") +
+         (u.ties ? ", ties" : "");
+}
+
+// The test's statistic: "U A = 1.0, U B = 11.0" or "W+ = 3.0, W− = 12.0, 1 zero dropped".
+std::string statistic_text(const PairTest& t) {
+  if (t.wilcoxon) {
+    const WilcoxonResult& w = *t.wilcoxon;
+    std::string s = "W+ = " + fmt("%.1f", w.w_plus) + ", W− = " + fmt("%.1f", w.w_minus);
+    if (w.zero_differences > 0)
+      s += ", " + std::to_string(w.zero_differences) +
+           (w.zero_differences == 1 ? " zero dropped" : " zeros dropped");
+    return s;
+  }
+  return "U A = " + fmt("%.1f", t.mann_whitney->u_x) +
+         ", U B = " + fmt("%.1f", t.mann_whitney->u_y);
+}
+
+// The z of a normal approximation, "—" for an exact p.
+std::string z_text(const PairTest& t) {
+  const bool normal = t.wilcoxon ? t.wilcoxon->method == WilcoxonMethod::NormalApproximation
+                                 : t.mann_whitney->method == MannWhitneyMethod::NormalApproximation;
+  return normal ? fmt("%.3f", t.wilcoxon ? t.wilcoxon->z : t.mann_whitney->z) : std::string("—");
+}
+
+// "−50.0 [−105.0, 15.0] (97.1%)", or the estimate and why there is no interval.
+std::string shift_text(const ShiftEstimate& e) {
+  std::string s = fmt("%.1f", e.estimate);
+  if (!e.interval) return s + " (" + e.no_interval + ")";
+  return s + " [" + fmt("%.1f", e.interval->lower) + ", " + fmt("%.1f", e.interval->upper) + "] (" +
+         fmt("%.1f", 100.0 * e.interval->achieved_level) + "%" +
+         (e.method == IntervalMethod::NormalApproximation ? ", approx." : "") + ")";
 }
 
 // The paper's Table 2, for comparison.
@@ -164,7 +205,6 @@ std::string table2_markdown(const std::vector<ApproachStatistics>& rows, const R
 std::string pairwise_markdown(const std::vector<PairTest>& tests) {
   if (tests.empty()) return "No pair of approaches with finished runs.\n";
   std::string s;
-  char buf[512];
   for (std::size_t i = 0; i < tests.size(); ++i) {
     const PairTest& t = tests[i];
     // One table per metric, best-of-run first.
@@ -173,14 +213,16 @@ std::string pairwise_markdown(const std::vector<PairTest>& tests) {
            (t.metric == PairMetric::Robust
                 ? "On the robust value (each run's mean over its K unseen trials):\n\n"
                 : "On best-of-run fitness (the paper's metric):\n\n");
-      s += "| A | B | n A | n B | U A | U B | z | p (two-sided) | method |\n"
-           "|---|---|---:|---:|---:|---:|---:|---:|---|\n";
+      s += "| A | B | test | n A | n B | statistic | z | p (two-sided) | p (Holm) | A12 | "
+           "shift A − B [" +
+           fmt("%g", 100.0 * kShiftConfidence) +
+           "% interval] (confidence) |\n"
+           "|---|---|---|---:|---:|---|---:|---:|---:|---:|---|\n";
     }
-    std::snprintf(buf, sizeof buf, "| %s | %s | %d | %d | %.1f | %.1f | %s | %.4g | %s%s |\n",
-                  t.a.c_str(), t.b.c_str(), t.n_a, t.n_b, t.test.u_x, t.test.u_y,
-                  t.test.method == MannWhitneyMethod::Exact ? "—" : fmt("%.3f", t.test.z).c_str(),
-                  t.test.p_value, method_name(t.test.method), t.test.ties ? ", ties" : "");
-    s += buf;
+    s += "| " + t.a + " | " + t.b + " | " + test_text(t) + " | " + std::to_string(t.n_a) + " | " +
+         std::to_string(t.n_b) + " | " + statistic_text(t) + " | " + z_text(t) + " | " +
+         fmt("%.4g", t.p_value) + " | " + fmt("%.4g", t.p_holm) + " | " + fmt("%.2f", t.a12) +
+         " | " + shift_text(t.shift) + " |\n";
   }
   return s;
 }
@@ -231,16 +273,43 @@ std::string table2_section(const std::vector<ApproachStatistics>& stats,
   return md;
 }
 
-std::string mann_whitney_section(const std::vector<PairTest>& tests) {
-  std::string md = "## Mann–Whitney U tests (two-sided)\n\n";
+std::string pairwise_section(const std::vector<PairTest>& tests) {
+  std::string md = "## Pairwise tests (two-sided), with effect sizes\n\n";
   md += pairwise_markdown(tests);
+  const std::string limit = std::to_string(kMannWhitneyExactLimit);
+  const std::string level = fmt("%g", 100.0 * kShiftConfidence) + "%";
   md +=
-      "\nCSV: [mann_whitney.csv](mann_whitney.csv). U A counts the pairs (a, b) with a > b (ties "
-      "½). Without ties and with both samples of at most " +
-      std::to_string(kMannWhitneyExactLimit) +
+      "\nCSV: [pairwise_tests.csv](pairwise_tests.csv). Every pair of approaches, one table per "
+      "metric. **Test**: two approaches in the design's `shared_stage1` start run i of their "
+      "corridor stage from the same stage-1 run i, so their runs are paired and compared run by "
+      "run with the Wilcoxon signed-rank test on the differences a − b of the runs finished in "
+      "both (n A = n B = the pairs); any other pair with the Mann–Whitney U test on the two "
+      "samples of finished runs. **p (Holm)**: p adjusted by Holm's step-down method over the "
+      "pairs of the same table (each metric is one family), so calling the pairs with p (Holm) ≤ "
+      "0.05 different keeps the family-wise error at 5%. **A12** (Vargha–Delaney): the probability "
+      "that a run of A beats a run of B, ties counted ½ (0.5: neither tends to be higher; for "
+      "paired approaches over the same runs, all pairs of them). **Shift**: the Hodges–Lehmann "
+      "estimate of A − B, the median of all differences a − b (paired: the median of the Walsh "
+      "averages (d_i + d_j) / 2 of the run differences), in the brackets its distribution-free " +
+      level +
+      " interval (Moses; paired: from the signed-rank distribution), in the parentheses the "
+      "interval's achieved confidence, which the discrete exact distribution puts at or above " +
+      level + " (\"approx.\": from the normal approximation).\n\n";
+  md +=
+      "U A counts the pairs (a, b) with a > b (ties ½). Without ties and with both samples of at "
+      "most " +
+      limit +
       " runs, p is exact: twice the smaller tail of U's exact null distribution (capped at 1). "
       "Otherwise p comes from the normal approximation with the tie-corrected variance "
-      "n_A n_B / 12 · ((N + 1) − Σ(t³ − t) / (N (N − 1))) and a continuity correction of ½.\n\n";
+      "n_A n_B / 12 · ((N + 1) − Σ(t³ − t) / (N (N − 1))) and a continuity correction of ½. "
+      "W+ sums the ranks of |a − b| over the pairs with a > b, W− over a < b; pairs with a = b "
+      "are dropped (Wilcoxon's method) and n is the rest. Without ties among |a − b| and with n "
+      "≤ " +
+      std::to_string(kWilcoxonExactLimit) +
+      ", p is exact (twice the smaller tail of W+'s null distribution, capped at 1); otherwise "
+      "normal, with variance n (n + 1) (2n + 1) / 24 − Σ(t³ − t) / 48 and a continuity correction "
+      "of ½; all differences zero: p = 1. The intervals take their rank from the same exact "
+      "distributions, or their normal approximations in the same cases.\n\n";
   return md;
 }
 

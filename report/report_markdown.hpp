@@ -16,7 +16,8 @@ namespace snakebot::report {
 
 // Table 2 as Markdown: a column per approach, the paper's values below where it has them.
 std::string table2_markdown(const std::vector<ApproachStatistics>& rows, const ReportOptions& o);
-// The Mann–Whitney tests as Markdown: a table per metric, best-of-run first.
+// The pairwise tests as Markdown: a table per metric, best-of-run first; each row with the test,
+// its p, Holm's p, A12 and the Hodges–Lehmann shift with its interval.
 std::string pairwise_markdown(const std::vector<PairTest>& tests);
 
 // The sections of report.md in their order, each from its "#" or "##" heading on.
@@ -27,8 +28,8 @@ std::string report_heading(const ExperimentFolder& ex);
 std::string table2_section(const std::vector<ApproachStatistics>& stats,
                            const ReportOptions& options, bool re_evaluated,
                            const std::string& robustness_note);
-// The Mann–Whitney tests and how p is computed.
-std::string mann_whitney_section(const std::vector<PairTest>& tests);
+// The pairwise tests, what each column is and how p and the intervals are computed.
+std::string pairwise_section(const std::vector<PairTest>& tests);
 // Figure 5 (or why it was not rendered) and what it shows.
 std::string figure5_section(const FigureResult& figure5, const ReportOptions& options);
 // The best genomes and the Eq. 1 check (best_genomes_markdown()).

@@ -17,6 +17,9 @@ struct DesignedRuns {
   std::string source;             // the design file, for the text
   std::vector<std::string> arms;  // in the design's order
   int runs_per_arm = 0;
+  // The design's arms whose run i starts its corridor stage from the same shared stage-1 run i
+  // (experiment.shared_stage1); two arms both in it are *paired*: compared run by run.
+  std::vector<std::string> shared_stage1;
 };
 
 struct ReportOptions {

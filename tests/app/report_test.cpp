@@ -21,6 +21,7 @@
 namespace snakebot::testing {
 namespace {
 
+using ::testing::ContainsRegex;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
@@ -151,14 +152,16 @@ TEST(Report, RobustnessUnderMpiMatchesOneRank) {
   EXPECT_GT(std::count(trials.begin(), trials.end(), '\n'), 18) << trials;
   EXPECT_EQ(slurp(base + "/r3/robustness_trials.csv"), trials);
   EXPECT_EQ(slurp(base + "/r3/robustness.csv"), slurp(base + "/r1/robustness.csv"));
-  // Table 2's robust rows and the Mann–Whitney tests on them come from the same trials.
+  // Table 2's robust rows and the pairwise tests on them come from the same trials.
   EXPECT_EQ(slurp(base + "/r3/table2.csv"), slurp(base + "/r1/table2.csv"));
-  EXPECT_EQ(slurp(base + "/r3/mann_whitney.csv"), slurp(base + "/r1/mann_whitney.csv"));
+  EXPECT_EQ(slurp(base + "/r3/pairwise_tests.csv"), slurp(base + "/r1/pairwise_tests.csv"));
   EXPECT_THAT(
       slurp(base + "/r3/report.md"),
       HasSubstr("| Robust value: runs re-run (K unseen trials each) | 2 (K = 3) | 2 (K = 3) "
                 "| 2 (K = 3) |"));
-  EXPECT_THAT(slurp(base + "/r3/mann_whitney.csv"), HasSubstr("\nrobust,seeding,gt,2,2,"));
+  // Either test (seeding and gt are paired when the design shares their stage 1), 2 runs each.
+  EXPECT_THAT(slurp(base + "/r3/pairwise_tests.csv"),
+              ContainsRegex("\nrobust,seeding,gt,[a-z_]+,2,2,"));
   // By default every best genome is re-run on K = 10 unseen trials.
   const CommandResult k10 = run_command(
       snakebot_command("report " + out + " --no-render --no-figure6 --out " + base + "/r10"));

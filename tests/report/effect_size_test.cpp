@@ -36,8 +36,7 @@ TEST(HodgesLehmannTwoSample, ByHandWithTheLevelItAllows) {
   EXPECT_EQ(none.method, IntervalMethod::Exact);
   EXPECT_FALSE(none.interval.has_value());
   EXPECT_EQ(none.no_interval,
-            "too few runs for a 95% interval: the widest one, from the smallest to the largest "
-            "difference, has a confidence of 90%");
+            "too few runs for 95%: the widest interval (smallest to largest difference) has 90%");
   const ShiftEstimate ninety = hodges_lehmann_two_sample(x, y, 0.9);
   ASSERT_TRUE(ninety.interval.has_value());
   EXPECT_TRUE(ninety.no_interval.empty());
@@ -153,8 +152,8 @@ TEST(HodgesLehmannPaired, SmallSamplesHaveNoIntervalAtTheLevel) {
   EXPECT_DOUBLE_EQ(e.estimate, 6.25);
   EXPECT_FALSE(e.interval.has_value());
   EXPECT_EQ(e.no_interval,
-            "too few runs for a 95% interval: the widest one, from the smallest to the largest "
-            "Walsh average, has a confidence of 75%");
+            "too few runs for 95%: the widest interval (smallest to largest Walsh average) has "
+            "75%");
   const ShiftEstimate wide = hodges_lehmann_paired(x, y, 0.75);
   ASSERT_TRUE(wide.interval.has_value());
   EXPECT_DOUBLE_EQ(wide.interval->lower, 3.0);

@@ -1,5 +1,6 @@
 // Table 2's statistics over a synthetic experiment folder: the best-of-run summary, successes,
-// Koza's effort, the population it needs, the robust value, the Mann–Whitney tests on both metrics.
+// Koza's effort, the population it needs, the robust value, the pairwise tests on both metrics:
+// Mann–Whitney, or Wilcoxon signed-rank for arms sharing stage 1, with Holm's p, A12 and the shift.
 #include "report/experiment_statistics.hpp"
 #include "report/report_markdown.hpp"
 #include "support/experiment_fixture.hpp"
@@ -65,9 +66,86 @@ TEST_F(ExperimentStatisticsTest, Table2HasTheRobustValueAndMannWhitneyOnBothMetr
   EXPECT_EQ(tests[0].metric, PairMetric::BestOfRun);
   EXPECT_EQ(tests[1].metric, PairMetric::Robust);
   // canonical {5, 7, 9, 30} against gt {40, 50, 60}: U = 0, exact p = 2 · 1/35.
-  EXPECT_DOUBLE_EQ(tests[1].test.u_x, 0.0);
-  EXPECT_NEAR(tests[1].test.p_value, 2.0 / 35.0, 1e-15);
+  ASSERT_TRUE(tests[1].mann_whitney.has_value());
+  EXPECT_DOUBLE_EQ(tests[1].mann_whitney->u_x, 0.0);
+  EXPECT_NEAR(tests[1].p_value, 2.0 / 35.0, 1e-15);
   EXPECT_EQ(pairwise_tests(ex).size(), 1u);
+}
+
+TEST_F(ExperimentStatisticsTest, ArmsSharingStageOneArePairedAndHolmAdjustsEachMetric) {
+  // seeding: 80, 104, 122 in runs 0..2 (gt: 90, 110, 125) and 70 in run 3, which gt lacks.
+  testing::write_linear_run(dir_, "seeding", 0, 80, 4, 3);
+  testing::write_linear_run(dir_, "seeding", 1, 104, 4, 3);
+  testing::write_linear_run(dir_, "seeding", 2, 122, 4, 3);
+  testing::write_linear_run(dir_, "seeding", 3, 70, 4, 3);
+  const DesignedRuns design{
+      "exp/experiment.toml", {"canonical", "seeding", "gt"}, 4, {"seeding", "gt"}};
+  const ExperimentFolder ex = against_design(read_experiment_folder(dir_), design);
+  // Robust values: seeding's runs 0, 1 and 3; gt's 0..2 (40, 50, 60); canonical 5, 7, 9, 30.
+  std::vector<RunRobustValue> robust = testing::fixture_robust_values();
+  robust.push_back({"seeding", 0, 10, 45.0});
+  robust.push_back({"seeding", 1, 10, 52.0});
+  robust.push_back({"seeding", 3, 10, 1.0});
+  const std::vector<PairTest> tests = pairwise_tests(ex, robust, design);
+  ASSERT_EQ(tests.size(), 6u);
+  for (std::size_t i = 0; i < 6; ++i)
+    EXPECT_EQ(tests[i].metric, i < 3 ? PairMetric::BestOfRun : PairMetric::Robust);
+
+  // Best-of-run. canonical {20, 40, 60, 105} against seeding {80, 104, 122, 70}: not paired
+  // (canonical has no shared stage 1), U = 3 of 16, exact p = 2 · 7/70 = 0.2.
+  const PairTest& cs = tests[0];
+  EXPECT_EQ(cs.a, "canonical");
+  EXPECT_EQ(cs.b, "seeding");
+  EXPECT_EQ(cs.test, PairTestKind::MannWhitney);
+  ASSERT_TRUE(cs.mann_whitney.has_value());
+  EXPECT_FALSE(cs.wilcoxon.has_value());
+  EXPECT_EQ(cs.n_b, 4);
+  EXPECT_DOUBLE_EQ(cs.mann_whitney->u_x, 3.0);
+  EXPECT_NEAR(cs.p_value, 0.2, 1e-15);
+  EXPECT_DOUBLE_EQ(cs.a12, 3.0 / 16.0);
+  const PairTest& cg = tests[1];
+  EXPECT_EQ(cg.b, "gt");
+  EXPECT_NEAR(cg.p_value, 4.0 / 35.0, 1e-15);
+  // seeding against gt, paired over runs 0..2: d = −10, −6, −3, W+ = 0, exact p = 2/8; A12 over
+  // the same runs 3/9; the Walsh averages' median −6.25, with no 95% interval from 3 pairs.
+  const PairTest& sg = tests[2];
+  EXPECT_EQ(sg.a, "seeding");
+  EXPECT_EQ(sg.test, PairTestKind::WilcoxonSignedRank);
+  ASSERT_TRUE(sg.wilcoxon.has_value());
+  EXPECT_FALSE(sg.mann_whitney.has_value());
+  EXPECT_EQ(sg.n_a, 3);
+  EXPECT_EQ(sg.n_b, 3);
+  EXPECT_EQ(sg.wilcoxon->pairs, 3);
+  EXPECT_DOUBLE_EQ(sg.wilcoxon->w_plus, 0.0);
+  EXPECT_DOUBLE_EQ(sg.wilcoxon->w_minus, 6.0);
+  EXPECT_NEAR(sg.p_value, 0.25, 1e-15);
+  EXPECT_DOUBLE_EQ(sg.a12, 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(sg.shift.estimate, -6.25);
+  EXPECT_FALSE(sg.shift.interval.has_value());
+  // Holm over the three: sorted 4/35 · 3 = 12/35, 0.2 · 2 = 0.4, 0.25 · 1 → the running max 0.4.
+  EXPECT_NEAR(cg.p_holm, 12.0 / 35.0, 1e-15);
+  EXPECT_NEAR(cs.p_holm, 0.4, 1e-15);
+  EXPECT_NEAR(sg.p_holm, 0.4, 1e-15);
+
+  // Robust: a family of its own. canonical {5, 7, 9, 30} against seeding's {45, 52, 1}: U = 4 of
+  // 12, p = 2 · 11/35; against gt {40, 50, 60}: p = 2/35. seeding against gt over the runs with a
+  // robust value in both (0 and 1): d = 5, 2, W+ = 3, p = 2 · 1/4.
+  EXPECT_EQ(tests[3].n_b, 3);
+  EXPECT_NEAR(tests[3].p_value, 22.0 / 35.0, 1e-15);
+  EXPECT_NEAR(tests[4].p_value, 2.0 / 35.0, 1e-15);
+  ASSERT_TRUE(tests[5].wilcoxon.has_value());
+  EXPECT_EQ(tests[5].n_a, 2);
+  EXPECT_DOUBLE_EQ(tests[5].wilcoxon->w_plus, 3.0);
+  EXPECT_NEAR(tests[5].p_value, 0.5, 1e-15);
+  // Holm: 2/35 · 3 = 6/35, 0.5 · 2 = 1, then 22/35 under the running maximum 1.
+  EXPECT_NEAR(tests[4].p_holm, 6.0 / 35.0, 1e-15);
+  EXPECT_DOUBLE_EQ(tests[5].p_holm, 1.0);
+  EXPECT_DOUBLE_EQ(tests[3].p_holm, 1.0);
+
+  // Without the design (or with an empty shared_stage1) every pair is Mann–Whitney.
+  for (const PairTest& t : pairwise_tests(ex, robust))
+    EXPECT_EQ(t.test, PairTestKind::MannWhitney);
+  EXPECT_EQ(pairwise_tests(ex, robust)[2].n_b, 3) << "gt's three finished runs";
 }
 
 TEST(SuccessGeneration, CountsStageOneGenerations) {

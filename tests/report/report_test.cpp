@@ -52,10 +52,15 @@ TEST_F(ReportTest, MarkdownAndCsvHoldTheValues) {
       << md;
   EXPECT_NE(md.find("| *Paper: average* | 43 | 91.2 |"), std::string::npos) << md;
   EXPECT_NE(md.find("All 7 runs finished."), std::string::npos);
-  // canonical {20, 40, 60, 105} against gt {90, 110, 125}: U = 1, exact p = 2 · 2/35.
-  EXPECT_NE(md.find("| canonical | gt | 4 | 3 | 1.0 | 11.0 | — | 0.1143 | exact |"),
+  // canonical {20, 40, 60, 105} against gt {90, 110, 125}: U = 1, exact p = 2 · 2/35, alone in
+  // its family (Holm's p the same); A12 = 1/12; the 12 differences' median −57.5, and 4 against
+  // 3 runs allow at most 1 − 2/35 = 94.3%.
+  EXPECT_NE(md.find("| canonical | gt | Mann–Whitney, exact | 4 | 3 | U A = 1.0, U B = 11.0 | — | "
+                    "0.1143 | 0.1143 | 0.08 | -57.5 (too few runs for 95%: the widest interval "
+                    "(smallest to largest difference) has 94.3%) |"),
             std::string::npos)
       << md;
+  EXPECT_NE(md.find("## Pairwise tests (two-sided), with effect sizes"), std::string::npos);
 
   const std::string csv = slurp(dir_ / "report" / "table2.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
@@ -64,8 +69,11 @@ TEST_F(ReportTest, MarkdownAndCsvHoldTheValues) {
             "robust_runs,robust_trials,robust_average,robust_median,robust_std,design_runs");
   EXPECT_NE(csv.find("\ncanonical,4,4,56.25,50,"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",20,1700,4,17,0,0,,,,\n"), std::string::npos) << csv;
-  const std::string mw = slurp(dir_ / "report" / "mann_whitney.csv");
-  EXPECT_NE(mw.find("canonical,gt,4,3,1,11,0,0.11428571428571"), std::string::npos) << mw;
+  const std::string mw = slurp(dir_ / "report" / "pairwise_tests.csv");
+  EXPECT_NE(mw.find("\nbest_of_run,canonical,gt,mann_whitney,4,3,1,11,,,,0,0.11428571428571"),
+            std::string::npos)
+      << mw;
+  EXPECT_FALSE(fs::exists(dir_ / "report" / "mann_whitney.csv"));
   for (const char* f : {"runs.csv", "effort.csv", "fig5.gp", "fig5_stage2_canonical.dat",
                         "fig5_stage1_gt.dat", "fig5_stage2_gt.dat"})
     EXPECT_TRUE(fs::exists(dir_ / "report" / f)) << f;
@@ -89,7 +97,8 @@ TEST_F(ReportTest, TheReportTakesTheRobustValueFromTheReEvaluation) {
       << md;
   EXPECT_NE(md.find("median over the runs. NOTE."), std::string::npos) << md;
   EXPECT_NE(md.find("On the robust value ("), std::string::npos) << md;
-  EXPECT_NE(slurp(dir_ / "report" / "mann_whitney.csv").find("\nrobust,canonical,gt,2,1,0,2,"),
+  EXPECT_NE(slurp(dir_ / "report" / "pairwise_tests.csv")
+                .find("\nrobust,canonical,gt,mann_whitney,2,1,0,2,"),
             std::string::npos);
   // Without a re-evaluation the report says how to get one.
   const std::string plain = slurp(write_report(ex, dir_ / "report", o).markdown);
@@ -188,7 +197,7 @@ TEST_F(ReportTest, APartialExperimentIsCountedAgainstItsDesign) {
   const ExperimentFolder ex = read_experiment_folder(dir_);
   ReportOptions o;
   o.rendering = Rendering::ScriptsOnly;
-  o.design = DesignedRuns{"exp/experiment.toml", {"canonical", "seeding", "gt"}, 6};
+  o.design = DesignedRuns{"exp/experiment.toml", {"canonical", "seeding", "gt"}, 6, {}};
   const ReportResult r = write_report(ex, dir_ / "report", o);
   EXPECT_EQ(r.finished_runs, 7);
   EXPECT_EQ(r.unfinished_runs, 11);
@@ -222,7 +231,7 @@ TEST_F(ReportTest, APartialExperimentIsCountedAgainstItsDesign) {
   EXPECT_NE(csv.find(",0,0,,,,6\n"), std::string::npos) << csv;
 
   // An arm found on disk that the design does not have stays, after the design's arms.
-  o.design = DesignedRuns{"exp/experiment.toml", {"gt"}, 3};
+  o.design = DesignedRuns{"exp/experiment.toml", {"gt"}, 3, {}};
   const ReportResult all = write_report(ex, dir_ / "report", o);
   EXPECT_EQ(all.missing_runs, 0);
   const std::string md2 = slurp(all.markdown);
@@ -231,6 +240,37 @@ TEST_F(ReportTest, APartialExperimentIsCountedAgainstItsDesign) {
   EXPECT_NE(md2.find("| Finished runs (of the design's) | 3 (of 3) | 4 (of 4 run folders) |"),
             std::string::npos)
       << md2;
+}
+
+// Arms that share stage 1 are compared run by run; a report folder of an older version loses its
+// mann_whitney.csv, which pairwise_tests.csv replaces.
+TEST_F(ReportTest, ArmsSharingStageOneGetTheSignedRankTest) {
+  // seeding runs 0..2 against gt's 90, 110, 125: d = −10, −6, −3 (run 3 has no gt run 3).
+  write_linear_run(dir_, "seeding", 0, 80, 4, 3);
+  write_linear_run(dir_, "seeding", 1, 104, 4, 3);
+  write_linear_run(dir_, "seeding", 2, 122, 4, 3);
+  write_linear_run(dir_, "seeding", 3, 70, 4, 3);
+  spit(dir_ / "report" / "mann_whitney.csv", "stale\n");
+  const ExperimentFolder ex = read_experiment_folder(dir_);
+  ReportOptions o;
+  o.rendering = Rendering::ScriptsOnly;
+  o.design =
+      DesignedRuns{"exp/experiment.toml", {"canonical", "seeding", "gt"}, 4, {"seeding", "gt"}};
+  const std::string md = slurp(write_report(ex, dir_ / "report", o).markdown);
+  // W+ = 0 of 6: exact p = 2/8; Holm over the three best-of-run pairs (p 0.2, 0.1143, 0.25): 0.4.
+  EXPECT_NE(md.find("| seeding | gt | signed-rank, exact | 3 | 3 | W+ = 0.0, W− = 6.0 | — | 0.25 | "
+                    "0.4 | 0.33 | -6.2 (too few runs for 95%: the widest interval (smallest to "
+                    "largest Walsh average) has 75%) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| canonical | seeding | Mann–Whitney, exact | 4 | 4 |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("compared run by run with the Wilcoxon signed-rank test"), std::string::npos);
+  const std::string csv = slurp(dir_ / "report" / "pairwise_tests.csv");
+  EXPECT_NE(csv.find("\nbest_of_run,seeding,gt,wilcoxon_signed_rank,3,3,,,0,6,0,0,0.25,exact,0,"),
+            std::string::npos)
+      << csv;
+  EXPECT_FALSE(fs::exists(dir_ / "report" / "mann_whitney.csv"));
 }
 
 TEST_F(ReportTest, ExperimentWithNoRunFoldersIsAnInputError) {
