@@ -14,6 +14,9 @@ pilot's own shape), it estimates by Monte Carlo the power of the test the report
 without ties up to 50 runs per arm, else the tie-corrected normal approximation with continuity
 correction, as report/stats.cpp) for n = n-min .. n-max runs per arm, prints the table, the
 smallest n with power >= the target, and Noether's (1987) closed-form n as a cross-check.
+Paired arms (experiment.shared_stage1) are tested with Wilcoxon signed-rank, for which this
+Mann–Whitney power is a conservative stand-in when runs i of the two arms are positively
+correlated (they share stage 1).
 Python 3 standard library only. Exit 2 on bad input.
 """
 
