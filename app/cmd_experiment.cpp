@@ -33,10 +33,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// CPU seconds of trial simulation per fitness evaluation, measured on the 2-core development VM:
-// a trial costs 0.080-0.090 s (docs/results.md "Performance") and about 0.85 of the evaluations
-// need one (the others reuse an identical genome's result).
-constexpr double kMeasuredSecondsPerEvaluation = 0.072;
+// CPU seconds of trial simulation per fitness evaluation on the paper preset's corridor (its 400
+// rough boxes), measured on the 2-core development VM with both cores busy: canonical run 0 of
+// results/paper took 1696.6 s of worker CPU for 16 000 evaluations (15 037 simulations, 0.113 s
+// each; docs/results.md "The paper's full scale"). The easy-v1 corridor's trials cost 0.080-0.090
+// s.
+constexpr double kMeasuredSecondsPerEvaluation = 0.106;
 
 // Upper bounds of a design's cost: every run goes to its generation caps (a run that reaches
 // the target stops early), at `seconds` of worker CPU per evaluation.

@@ -93,6 +93,7 @@ std::optional<report::DesignedRuns> read_design(const std::string& dir) {
   d.runs_per_arm = design.runs;
   for (const ExperimentArm& a : design.arms)
     d.arms.push_back(a.name);
+  d.shared_stage1 = design.shared_stage1;
   return d;
 }
 
@@ -107,6 +108,9 @@ int run_report(const ReportArgs& args, const MpiEnvironment& mpi) {
                        args.dir + "`");
     ex = read_experiment_folder(args.dir);
     design = read_design(args.dir);
+    // A paired arm's run is stage 2 alone: with its shared stage-1 run it reads as the two-stage
+    // run it stands for (its stage-1 generations and evaluations counted, as the paper's).
+    if (design) attach_shared_stage1(ex, design->shared_stage1);
   } catch (const InputError&) {
     // Every rank reads the same folder and fails alike; only the master says so.
     if (mpi.rank() == 0) throw;

@@ -83,12 +83,55 @@ ExperimentFolder read_experiment_folder(const fs::path& dir) {
   ExperimentFolder ex;
   ex.dir = dir;
   for (const RunFolderPlace& place : list_run_folders(dir)) {
+    if (place.arm == kSharedStage1Folder) {
+      ex.stage1.push_back(read_run_folder(place.dir, place.arm, place.index));
+      continue;
+    }
     if (ex.arms.empty() || ex.arms.back().name != place.arm) ex.arms.push_back({place.arm, {}});
     ex.arms.back().runs.push_back(read_run_folder(place.dir, place.arm, place.index));
   }
-  if (ex.arms.empty())
+  if (ex.arms.empty() && ex.stage1.empty())
     throw InputError(dir.string() + ": no run folders (expected DIR/<arm>/run-NN/)");
   return ex;
+}
+
+RunFolder with_stage1(const RunFolder& run, const RunFolder* stage1) {
+  RunFolder whole = run;
+  const std::string where = (fs::path(kSharedStage1Folder) / run_folder_name(run.index)).string();
+  if (stage1 == nullptr || !stage1->finished()) {
+    if (whole.problem.empty())
+      whole.problem =
+          "its shared stage-1 run " + where + " is " +
+          (stage1 == nullptr ? std::string("missing")
+                             : "not finished (" + std::string(stage1->status_label()) + ")");
+    return whole;
+  }
+  whole.rows = stage1->rows;
+  const RunSummary& s1 = *stage1->summary;
+  // The pool's re-run comes after stage 1's last row: it is in the summary's counters only.
+  for (StatsRow row : run.rows) {
+    row.evaluations += s1.evaluations;
+    row.simulations += s1.simulations;
+    row.wall_seconds += s1.wall_seconds;
+    whole.rows.push_back(row);
+  }
+  if (whole.summary) {
+    whole.summary->evaluations += s1.evaluations;
+    whole.summary->simulations += s1.simulations;
+    whole.summary->wall_seconds += s1.wall_seconds;
+  }
+  return whole;
+}
+
+void attach_shared_stage1(ExperimentFolder& ex, const std::vector<std::string>& paired) {
+  for (ArmRuns& arm : ex.arms) {
+    if (std::find(paired.begin(), paired.end(), arm.name) == paired.end()) continue;
+    for (RunFolder& run : arm.runs) {
+      const auto s1 = std::find_if(ex.stage1.begin(), ex.stage1.end(),
+                                   [&](const RunFolder& s) { return s.index == run.index; });
+      run = with_stage1(run, s1 == ex.stage1.end() ? nullptr : &*s1);
+    }
+  }
 }
 
 }  // namespace snakebot

@@ -37,6 +37,9 @@ struct ArmRuns {
 struct ExperimentFolder {
   std::filesystem::path dir;
   std::vector<ArmRuns> arms;  // canonical, seeding, gt first, others by name
+  // DIR/stage1/run-NN, the shared stage-1 runs (experiment.shared_stage1), by run index: not an
+  // arm, but the stage 1 of the paired arms' runs (attach_shared_stage1()).
+  std::vector<RunFolder> stage1;
 };
 
 // Whether DIR is an experiment folder: it holds experiment.toml or DIR/<arm>/run-NN/ folders.
@@ -52,8 +55,20 @@ struct RunFolderPlace {
 // runs by index. Empty when there is none.
 std::vector<RunFolderPlace> list_run_folders(const std::filesystem::path& dir);
 
-// Reads DIR/<arm>/run-NN/ for every arm folder holding run folders (not DIR/report). Throws
-// InputError if DIR does not exist or holds no run folder at all.
+// Reads DIR/<arm>/run-NN/ for every arm folder holding run folders (not DIR/report), and
+// DIR/stage1/run-NN/ into `stage1`. Throws InputError if DIR does not exist or holds no run folder
+// at all.
 ExperimentFolder read_experiment_folder(const std::filesystem::path& dir);
+
+// A run of stage 2 alone seeded from a shared stage-1 run, made whole: the stage-1 run's stats
+// rows first, then the run's own, their cumulative evaluations, simulations and wall seconds
+// continued from the stage-1 run's totals, and the summary's counters summed; the paired run then
+// reads as the two-stage run it stands for (Figure 5, Koza's effort). A stage-1 run that is not
+// finished gives the run a problem instead (it is then no finished run).
+RunFolder with_stage1(const RunFolder& run, const RunFolder* stage1);
+
+// with_stage1() for every run of the `paired` arms (the design's shared_stage1), each with the
+// stage-1 run of its index.
+void attach_shared_stage1(ExperimentFolder& ex, const std::vector<std::string>& paired);
 
 }  // namespace snakebot

@@ -132,7 +132,7 @@ TEST(Cli, HelpShowsTheDefaults) {
   EXPECT_THAT(eval.output, HasSubstr("=plain"));
   EXPECT_THAT(eval.output, HasSubstr("in [1 - 1000000]=1"));
   const CommandResult experiment = run_command(snakebot_command("experiment --help"));
-  EXPECT_THAT(experiment.output, HasSubstr("=0.072"));
+  EXPECT_THAT(experiment.output, HasSubstr("=0.106"));
   EXPECT_THAT(experiment.output, ::testing::Not(HasSubstr("=-1")));
   const CommandResult seed = run_command(snakebot_command("seed --help"));
   EXPECT_THAT(seed.output, ::testing::Not(HasSubstr("=0 REQUIRED")));

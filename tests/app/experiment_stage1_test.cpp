@@ -67,6 +67,28 @@ TEST(ExperimentStage1, PairedArmsStartStage2FromOneStage1RunEach) {
   const CommandResult estimate =
       run_command(snakebot_command(kSharedSmoke + " --out " + out + " --estimate"));
   EXPECT_THAT(estimate.output, HasSubstr("stage1               2"));
+
+  // The report: stage1 is no arm; a paired run counts its stage 1 (rows and evaluations), and
+  // seeding and gt are compared run by run.
+  const CommandResult report = run_command(snakebot_command(
+      "report " + out + " --no-render --no-figure6 --no-replay --robustness 2 --quiet", 3));
+  ASSERT_EQ(report.exit_code, 0) << report.output;
+  const std::string runs = slurp(out + "/report/runs.csv");
+  EXPECT_THAT(runs, Not(HasSubstr("stage1,")));
+  const std::string stage1_summary = slurp(out + "/stage1/run-00/summary.json");
+  const std::string seeding_summary = slurp(out + "/seeding/run-00/summary.json");
+  const auto evaluations = [](const std::string& json) {
+    const std::size_t at = json.find("\"evaluations\": ") + 15;
+    return std::stoull(json.substr(at, json.find(',', at) - at));
+  };
+  EXPECT_THAT(runs, HasSubstr(",evaluations,"));
+  EXPECT_THAT(
+      runs,
+      HasSubstr("," + std::to_string(evaluations(stage1_summary) + evaluations(seeding_summary)) +
+                ","));
+  const std::string pairs = slurp(out + "/report/pairwise_tests.csv");
+  EXPECT_THAT(pairs, HasSubstr("seeding,gt,wilcoxon_signed_rank"));
+  EXPECT_THAT(pairs, HasSubstr("mann_whitney"));
 }
 
 TEST(ExperimentStage1, ATaskAloneRunsItsStage1AndTheOtherArmReusesIt) {

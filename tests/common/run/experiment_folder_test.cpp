@@ -57,5 +57,79 @@ TEST_F(ExperimentFolderFiles, TheExperimentFolderLayout) {
   EXPECT_TRUE(ex.arms[1].runs[1].finished());
 }
 
+// A finished run folder of `rows` rows of `stage`, counting `evaluations` per row.
+void write_rows(const fs::path& dir, Stage stage, int rows, std::uint64_t evaluations,
+                double total_wall) {
+  RunSummary s;
+  s.status = RunStatus::Finished;
+  s.stage = stage;
+  std::vector<StatsRow> out;
+  for (int g = 0; g < rows; ++g) {
+    StatsRow r;
+    r.stage = stage;
+    r.generation = static_cast<std::uint32_t>(g);
+    r.evaluations = evaluations * static_cast<std::uint64_t>(g + 1);
+    r.simulations = r.evaluations - 1;
+    r.best = 10.0 * (g + 1);
+    r.wall_seconds = 2.0 * (g + 1);
+    out.push_back(r);
+  }
+  // The summary counts 3 evaluations more than the last row: a stage-1 pool's re-run.
+  s.evaluations = out.back().evaluations + (stage == Stage::Locomotion ? 3 : 0);
+  s.simulations = out.back().simulations;
+  s.wall_seconds = total_wall;
+  fs::create_directories(dir);
+  write_summary(dir, s);
+  write_stats(dir, out);
+}
+
+TEST_F(ExperimentFolderFiles, APairedRunReadsWithItsSharedStage1) {
+  write_rows(run_folder_path(dir_, "stage1", 0), Stage::Locomotion, 2, 100, 5.0);
+  write_rows(run_folder_path(dir_, "gt", 0), Stage::Sensing, 3, 100, 7.0);
+  write_rows(run_folder_path(dir_, "gt", 1), Stage::Sensing, 1, 100, 1.0);
+  write_rows(run_folder_path(dir_, "canonical", 0), Stage::Sensing, 1, 100, 1.0);
+  ExperimentFolder ex = read_experiment_folder(dir_);
+  // The stage-1 runs are not an arm.
+  ASSERT_EQ(ex.arms.size(), 2u);
+  EXPECT_EQ(ex.arms[0].name, "canonical");
+  ASSERT_EQ(ex.stage1.size(), 1u);
+  EXPECT_EQ(ex.stage1[0].index, 0);
+
+  attach_shared_stage1(ex, {"seeding", "gt"});
+  const RunFolder& whole = ex.arms[1].runs[0];
+  ASSERT_TRUE(whole.finished()) << whole.problem;
+  ASSERT_EQ(whole.rows.size(), 5u);
+  EXPECT_EQ(whole.rows[0].stage, Stage::Locomotion);
+  EXPECT_EQ(whole.rows[1].evaluations, 200u);
+  EXPECT_EQ(whole.rows[2].stage, Stage::Sensing);
+  EXPECT_EQ(whole.rows[2].generation, 0u);
+  // Stage 2's counters go on from stage 1's totals, the pool's re-run included.
+  EXPECT_EQ(whole.rows[2].evaluations, 203u + 100u);
+  EXPECT_EQ(whole.rows[4].evaluations, 203u + 300u);
+  EXPECT_EQ(whole.rows[4].simulations, 199u + 299u);
+  EXPECT_DOUBLE_EQ(whole.rows[4].wall_seconds, 5.0 + 6.0);
+  EXPECT_EQ(whole.summary->evaluations, 203u + 300u);
+  EXPECT_DOUBLE_EQ(whole.summary->wall_seconds, 12.0);
+  EXPECT_EQ(whole.rows[4].best, 30.0);
+  // Run 1 has no stage-1 run: no finished run, and the report says why.
+  const RunFolder& orphan = ex.arms[1].runs[1];
+  EXPECT_FALSE(orphan.finished());
+  EXPECT_THAT(orphan.problem, HasSubstr("its shared stage-1 run stage1/run-01 is missing"));
+  // The canonical arm is no paired arm: as it was.
+  EXPECT_EQ(ex.arms[0].runs[0].rows.size(), 1u);
+}
+
+TEST_F(ExperimentFolderFiles, AnUnfinishedStage1LeavesItsPairedRunUnfinished) {
+  write_rows(run_folder_path(dir_, "stage1", 0), Stage::Locomotion, 2, 100, 5.0);
+  RunSummary running = read_summary(run_folder_path(dir_, "stage1", 0)).value();
+  running.status = RunStatus::Stopped;
+  write_summary(run_folder_path(dir_, "stage1", 0), running);
+  write_rows(run_folder_path(dir_, "seeding", 0), Stage::Sensing, 1, 100, 1.0);
+  ExperimentFolder ex = read_experiment_folder(dir_);
+  attach_shared_stage1(ex, {"seeding", "gt"});
+  EXPECT_THAT(ex.arms[0].runs[0].problem,
+              HasSubstr("its shared stage-1 run stage1/run-00 is not finished (stopped)"));
+}
+
 }  // namespace
 }  // namespace snakebot
