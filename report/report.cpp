@@ -41,7 +41,8 @@ void write_robustness_csvs(const fs::path& out_dir, const ReportExtras& extras) 
   if (!extras.robustness) return;
   write_text_file(out_dir / "robustness.csv", robustness_csv(*extras.robustness));
   write_text_file(out_dir / "robustness_trials.csv",
-                  robustness_trials_csv(extras.robustness_genomes, extras.robustness_fitness));
+                  robustness_trials_csv(extras.robustness_genomes, extras.robustness_trials,
+                                        extras.robustness_fitness));
 }
 
 // report.md: its sections in order.

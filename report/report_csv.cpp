@@ -126,16 +126,19 @@ std::string runs_csv(const ExperimentFolder& ex, const ReportOptions& o) {
 }
 
 std::string robustness_trials_csv(const std::vector<BestOfRun>& genomes,
+                                  const std::vector<UnseenTrial>& trials,
                                   const std::vector<std::vector<double>>& fitness) {
-  std::string trials = "approach,run,trial,fitness\n";
+  std::string csv = "approach,run,trial,arrangement,fitness\n";
   for (std::size_t g = 0; g < genomes.size() && g < fitness.size(); ++g)
     for (std::size_t t = 0; t < fitness[g].size(); ++t) {
-      char row[128];
-      std::snprintf(row, sizeof row, "%s,%02d,%zu,%.17g\n", genomes[g].approach.c_str(),
-                    genomes[g].run, t, fitness[g][t]);
-      trials += row;
+      const BoxArrangement a =
+          t < trials.size() ? trials[t].arrangement : BoxArrangement::AsEvolved;
+      char row[160];
+      std::snprintf(row, sizeof row, "%s,%02d,%zu,%s,%.17g\n", genomes[g].approach.c_str(),
+                    genomes[g].run, t, std::string(name(a)).c_str(), fitness[g][t]);
+      csv += row;
     }
-  return trials;
+  return csv;
 }
 
 }  // namespace snakebot::report

@@ -21,8 +21,10 @@ std::string pairwise_csv(const std::vector<PairTest>& tests);
 std::string effort_csv(const std::vector<ApproachStatistics>& rows);
 // runs.csv: every run folder, then (status "missing") each run of the design without a folder.
 std::string runs_csv(const ExperimentFolder& ex, const ReportOptions& o);
-// robustness_trials.csv: each re-run genome's fitness on each of its unseen trials.
+// robustness_trials.csv: each re-run genome's fitness on each of its unseen `trials`, with the
+// trial's arrangement of the tall boxes.
 std::string robustness_trials_csv(const std::vector<BestOfRun>& genomes,
+                                  const std::vector<UnseenTrial>& trials,
                                   const std::vector<std::vector<double>>& fitness);
 
 }  // namespace snakebot::report

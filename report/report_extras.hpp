@@ -35,6 +35,7 @@ struct ReportExtras {
   std::string robustness_note;                           // how it was computed (maps, seeds)
   std::vector<BestOfRun> robustness_genomes;             // the genomes re-evaluated ...
   std::vector<std::vector<double>> robustness_fitness;   // ... and their fitness per unseen trial
+  std::vector<UnseenTrial> robustness_trials;            // those trials (seeds, arrangement)
   std::vector<std::string> simulation_problems;          // best.xml or config.toml not usable
   std::vector<Figure6Panel> figure6;                     // one per approach shown
   std::optional<FigureResult> figure6_stacked;           // all of them in one figure (fig6.png)

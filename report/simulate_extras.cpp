@@ -66,7 +66,7 @@ std::string figure6_note(Figure6Map map) {
                "its best genome: its corridor map, the terrain of the generation that found it, "
                "its first trial seed (with one trial per genome the fitness is the run's best)."
              : "The best finished run of each approach, re-run on unseen map 0 of the robustness "
-               "maps (rough corridor).";
+               "maps (rough corridor, its tall boxes as evolved).";
 }
 
 // The usable genome of approach `arm` whose run recorded the highest best fitness, if any.
@@ -195,6 +195,23 @@ void add_best_runs(const ExperimentFolder& ex, const UsableGenomes& usable, cons
   extras.figure6_stacked = write_stacked_trajectory_figure(out_dir, "fig6", panels, rendering);
 }
 
+// How many of the unseen maps have their tall boxes rearranged, how, and which.
+std::string rearranged_note(const std::vector<UnseenTrial>& trials) {
+  const auto rearranged = std::count_if(trials.begin(), trials.end(), [](const UnseenTrial& t) {
+    return t.arrangement != BoxArrangement::AsEvolved;
+  });
+  std::string s = std::to_string(rearranged) + " of the " + std::to_string(trials.size()) +
+                  " maps have their tall boxes rearranged (`--rearranged`)";
+  if (rearranged == 0) return s + ": all stand where evolution saw them.";
+  return s +
+         ", as the paper's \"differently arranged obstacles\": sides swapped (the first group on "
+         "the right wall, the second on the left, each over its own stretch of the corridor) or "
+         "shifted (both groups on their own walls, moved toward the start by the first group's "
+         "length, 0.15 of the way in the paper's corridor); widths, protrusion and height as "
+         "evolved. " +
+         arrangements_text(trials) + ".";
+}
+
 // The robustness table: every usable genome on the unseen `trials`.
 void add_robustness(const UsableGenomes& usable, const std::vector<UnseenTrial>& trials,
                     const SimulationOptions& options, BatchEvaluator& evaluator,
@@ -206,7 +223,7 @@ void add_robustness(const UsableGenomes& usable, const std::vector<UnseenTrial>&
     defs.push_back(&usable.def_of(g));
   const auto fitness =
       rerun_on_unseen_trials(usable.genomes, defs, trials, evaluator, options.feedback);
-  extras.robustness = robustness_table(usable.genomes, fitness, options.success_threshold);
+  extras.robustness = robustness_table(usable.genomes, trials, fitness, options.success_threshold);
   char note[512];
   std::snprintf(note, sizeof note,
                 "Every finished run's best genome (%zu) re-evaluated on %d unseen corridor maps "
@@ -214,9 +231,10 @@ void add_robustness(const UsableGenomes& usable, const std::vector<UnseenTrial>&
                 ", stage 3, which no evolution uses), one trial each, with its run's simulation "
                 "settings.",
                 usable.genomes.size(), options.robustness_trials, options.report_seed);
-  extras.robustness_note = note;
+  extras.robustness_note = std::string(note) + " " + rearranged_note(trials);
   extras.robustness_fitness = fitness;
   extras.robustness_genomes = usable.genomes;
+  extras.robustness_trials = trials;
 }
 
 }  // namespace
@@ -231,9 +249,16 @@ ReportExtras simulate_report_extras(const ExperimentFolder& ex, const fs::path& 
                                     const SimulationOptions& options, Rendering rendering,
                                     BatchEvaluator& evaluator) {
   ReportExtras extras;
+  const int rearranged =
+      options.rearranged_trials.value_or(default_rearranged(options.robustness_trials));
+  if (rearranged < 0 || rearranged > options.robustness_trials)
+    throw InputError("report: " + std::to_string(rearranged) + " rearranged maps asked for, of " +
+                     std::to_string(options.robustness_trials) +
+                     " unseen maps (--rearranged must be 0 to --robustness)");
   const UsableGenomes usable = read_usable_genomes(ex, extras);
+  // Map 0 also serves Figure 6 without robustness trials.
   const std::vector<UnseenTrial> trials =
-      unseen_trials(options.report_seed, std::max(1, options.robustness_trials));
+      unseen_trials(options.report_seed, std::max(1, options.robustness_trials), rearranged);
   add_best_runs(ex, usable, trials[0], out_dir, options, rendering, evaluator, extras);
   if (options.robustness_trials > 0 && !usable.genomes.empty())
     add_robustness(usable, trials, options, evaluator, extras);

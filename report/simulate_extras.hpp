@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 
 #include "common/run/experiment_folder.hpp"
 #include "common/trial/batch_evaluator.hpp"
@@ -18,7 +19,10 @@
 namespace snakebot::report {
 
 struct SimulationOptions {
-  int robustness_trials = 10;     // N unseen maps (one trial each) per genome; 0 skips robustness
+  int robustness_trials = 10;  // N unseen maps (one trial each) per genome; 0 skips robustness
+  // How many of the N have their tall boxes rearranged (report/robustness.hpp arrangement_of());
+  // none given: default_rearranged(N), half. Outside 0..N is an InputError.
+  std::optional<int> rearranged_trials;
   std::uint64_t report_seed = 1;  // the unseen maps and trial seeds derive from it
   bool figure6 = true;            // draw the best run of each approach
   Figure6Map figure6_map = Figure6Map::Evolution;
@@ -30,8 +34,9 @@ struct SimulationOptions {
 // Best genomes (for the Eq. 1 check); for the best finished run of each approach its replay page
 // (replay_best_genome(), trial 0) and Figure 6 (that trial, or the unseen map
 // `options.figure6_map` says; each approach's panel and all of them stacked, fig6.png, on one x
-// range); and the robustness table (its N trials per finished run). Trials through `evaluator`,
-// in this process without one. Progress goes to stderr.
+// range); and the robustness table (its N trials per finished run, some with the tall boxes
+// rearranged). Trials through `evaluator`, in this process without one. Progress goes to stderr.
+// InputError if `options.rearranged_trials` is outside 0..N.
 ReportExtras simulate_report_extras(const ExperimentFolder& ex,
                                     const std::filesystem::path& out_dir,
                                     const SimulationOptions& options, Rendering rendering,

@@ -90,12 +90,24 @@ TEST_F(SimulationReportTest, RobustnessFigure6AndEq1InTheReport) {
   for (const auto& f : extras.robustness_fitness)
     for (const double v : f)
       EXPECT_TRUE(std::isfinite(v) && v >= 0.0) << v;
-  // The same genome on the same unseen trial is the same number (deterministic trials).
-  const auto trials = unseen_trials(11, 2);
+  // The same genome on the same unseen trial is the same number (deterministic trials); by
+  // default half of the maps, here the second, have their tall boxes rearranged (sides swapped).
+  const auto trials = unseen_trials(11, 2, 1);
+  EXPECT_EQ(extras.robustness_trials, trials);
   snakebot::TrialRunner runner(default_sim_def());
   EXPECT_EQ(
-      runner.run(extras.robustness_genomes[1].genome, unseen_corridor_trial(trials[1])).fitness,
+      runner.run(extras.robustness_genomes[1].genome, unseen_corridor_trial(trials[0])).fitness,
+      extras.robustness_fitness[1][0]);
+  snakebot::TrialRunner swapped(arranged_sim_def(default_sim_def(), BoxArrangement::SidesSwapped));
+  EXPECT_EQ(
+      swapped.run(extras.robustness_genomes[1].genome, unseen_corridor_trial(trials[1])).fitness,
       extras.robustness_fitness[1][1]);
+  EXPECT_NE(extras.robustness_note.find("1 of the 2 maps have their tall boxes rearranged"),
+            std::string::npos)
+      << extras.robustness_note;
+  EXPECT_NE(extras.robustness_note.find("map 0 as evolved; map 1 sides swapped."),
+            std::string::npos)
+      << extras.robustness_note;
 
   // Figure 6: one per approach, the best finished run's genome on its evolution map (the
   // fixture's stats.csv: stage 2, generation 0, rough).
@@ -140,7 +152,12 @@ TEST_F(SimulationReportTest, RobustnessFigure6AndEq1InTheReport) {
   EXPECT_NE(md.find("| gt | 2 | 4 |"), std::string::npos) << md;
   EXPECT_NE(md.find("canonical/run-01/best.xml"), std::string::npos) << md;
   EXPECT_TRUE(fs::exists(out / "robustness.csv"));
-  EXPECT_NE(slurp(out / "robustness_trials.csv").find("\ngt,01,1,"), std::string::npos);
+  const std::string per_trial = slurp(out / "robustness_trials.csv");
+  EXPECT_EQ(per_trial.substr(0, per_trial.find('\n')), "approach,run,trial,arrangement,fitness");
+  EXPECT_NE(per_trial.find("\ngt,01,0,as evolved,"), std::string::npos) << per_trial;
+  EXPECT_NE(per_trial.find("\ngt,01,1,sides swapped,"), std::string::npos) << per_trial;
+  EXPECT_NE(md.find("re-evaluated on 2 unseen corridor maps"), std::string::npos) << md;
+  EXPECT_NE(md.find("| Mean as evolved | Mean rearranged |"), std::string::npos) << md;
   if (rendering == Rendering::Render) {
     EXPECT_NE(md.find("![Figure 6](fig6.png)"), std::string::npos) << md;
     EXPECT_NE(md.find("Alone: [fig6_gt.png](fig6_gt.png), [fig6_gt."), std::string::npos) << md;
@@ -163,6 +180,35 @@ TEST_F(SimulationReportTest, RobustnessFigure6AndEq1InTheReport) {
   // The fixture's recorded fitness is made up: the re-run says so.
   EXPECT_NE(md.find("the re-run differs from the recorded 110.0"), std::string::npos) << md;
   EXPECT_NE(md.find("In 3D: [replay_gt.html](replay_gt.html)."), std::string::npos) << md;
+}
+
+// --rearranged 0 keeps every map as evolved; more rearranged maps than maps is bad input.
+TEST_F(SimulationReportTest, RearrangedMapsAreCountedAndChecked) {
+  const ExperimentFolder ex = read_experiment_folder(dir_);
+  SimulationOptions sim;
+  sim.robustness_trials = 2;
+  sim.rearranged_trials = 0;
+  sim.figure6 = false;
+  sim.replays = ReplayPages::Skip;
+  const ReportExtras none =
+      simulate_report_extras(ex, dir_ / "report", sim, Rendering::ScriptsOnly);
+  EXPECT_EQ(none.robustness_trials, unseen_trials(1, 2));
+  EXPECT_NE(none.robustness_note.find("0 of the 2 maps have their tall boxes rearranged"),
+            std::string::npos)
+      << none.robustness_note;
+  ASSERT_TRUE(none.robustness.has_value());
+  EXPECT_EQ((*none.robustness)[0].trials_rearranged, 0);
+  sim.rearranged_trials = 3;
+  EXPECT_THROW(simulate_report_extras(ex, dir_ / "report", sim, Rendering::ScriptsOnly),
+               InputError);
+  sim.rearranged_trials = -1;
+  EXPECT_THROW(simulate_report_extras(ex, dir_ / "report", sim, Rendering::ScriptsOnly),
+               InputError);
+  // Without robustness trials there is nothing to rearrange.
+  sim.robustness_trials = 0;
+  sim.rearranged_trials = 1;
+  EXPECT_THROW(simulate_report_extras(ex, dir_ / "report", sim, Rendering::ScriptsOnly),
+               InputError);
 }
 
 TEST_F(SimulationReportTest, ReplayPagesCanBeLeftOut) {
