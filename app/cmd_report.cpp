@@ -40,6 +40,7 @@ struct ReportArgs {
   double z = 0.99;
   bool no_render = false;
   int robustness = 10;
+  int rearranged = -1;  // --rearranged; -1: not given, half of --robustness
   std::uint64_t report_seed = 1;
   bool no_figure6 = false;
   bool no_replay = false;
@@ -130,6 +131,7 @@ int run_report(const ReportArgs& args, const MpiEnvironment& mpi) {
         const fs::path out = args.out.empty() ? fs::path(args.dir) / "report" : fs::path(args.out);
         report::SimulationOptions sim;
         sim.robustness_trials = args.robustness;
+        if (args.rearranged >= 0) sim.rearranged_trials = args.rearranged;
         sim.report_seed = args.report_seed;
         sim.figure6 = !args.no_figure6;
         sim.figure6_map = args.figure6_map == "unseen" ? report::Figure6Map::Unseen
@@ -219,6 +221,12 @@ void add_report_command(CLI::App& app, CommandRun& run, MpiSession& mpi) {
                   "Unseen corridor maps on which every best-of-run genome is re-run (0: none)")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
+  cmd->add_option("--rearranged", args->rearranged,
+                  "How many of the --robustness maps have their tall boxes rearranged (sides "
+                  "swapped or shifted along the corridor), 0 to --robustness (default: half, "
+                  "rounded down)")
+      ->check(CLI::Range(0, 10000))
+      ->default_str("");  // -1 stands for "not given"; the help names the real default
   cmd->add_option("--report-seed", args->report_seed,
                   "Seed of the unseen maps and trial seeds (robustness, Figure 6)")
       ->check(seed_check())
@@ -247,11 +255,16 @@ void add_report_command(CLI::App& app, CommandRun& run, MpiSession& mpi) {
       throw CLI::ValidationError("report", "needs an experiment folder DIR or --run RUN_DIR");
     // The options of an experiment's report only.
     if (!args->run_dir.empty())
-      for (const char* name : {"--population", "--z", "--robustness", "--report-seed",
-                               "--no-figure6", "--figure6-map", "--figure5-x"})
+      for (const char* name : {"--population", "--z", "--robustness", "--rearranged",
+                               "--report-seed", "--no-figure6", "--figure6-map", "--figure5-x"})
         if (cmd->count(name) > 0)
           throw CLI::ValidationError(name, std::string("applies to an experiment's report (DIR), "
                                                        "not to --run"));
+    if (args->rearranged > args->robustness)
+      throw CLI::ValidationError("--rearranged",
+                                 std::to_string(args->rearranged) + " is more than the " +
+                                     std::to_string(args->robustness) +
+                                     " unseen maps of --robustness (0 to --robustness)");
     run = [args, &mpi] {
       return args->run_dir.empty() ? run_report(*args, mpi.get())
                                    : run_run_report(*args, mpi.get());

@@ -168,6 +168,10 @@ TEST(Report, RobustnessUnderMpiMatchesOneRank) {
   ASSERT_EQ(k10.exit_code, 0) << k10.output;
   EXPECT_THAT(k10.output, HasSubstr("robustness: 6 genomes x 10 unseen trials"));
   EXPECT_THAT(slurp(base + "/r10/report.md"), HasSubstr("| 2 (K = 10) | 2 (K = 10) |"));
+  // Half of them, maps 5..9, with the tall boxes rearranged.
+  EXPECT_THAT(slurp(base + "/r10/report.md"),
+              HasSubstr("5 of the 10 maps have their tall boxes rearranged"));
+  EXPECT_THAT(slurp(base + "/r10/robustness_trials.csv"), HasSubstr("\ngt,01,9,sides swapped,"));
 
   const CommandResult missing = run_command(snakebot_command("report " + base + "/none", 3));
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
@@ -269,6 +273,20 @@ TEST(Report, ReplayPagesAreThoseOfReplayAndOneRunHasItsReport) {
       run_command(snakebot_command("report --run " + dir + " --robustness 3"));
   EXPECT_EQ(mixed.exit_code, 2) << mixed.output;
   EXPECT_THAT(mixed.output, HasSubstr("--robustness: applies to an experiment's report"));
+  const CommandResult mixed_rearranged =
+      run_command(snakebot_command("report --run " + dir + " --rearranged 1"));
+  EXPECT_EQ(mixed_rearranged.exit_code, 2) << mixed_rearranged.output;
+  EXPECT_THAT(mixed_rearranged.output,
+              HasSubstr("--rearranged: applies to an experiment's report"));
+  // More rearranged maps than unseen maps, or fewer than none.
+  const CommandResult too_many =
+      run_command(snakebot_command("report " + out + " --robustness 3 --rearranged 4"));
+  EXPECT_EQ(too_many.exit_code, 2) << too_many.output;
+  EXPECT_THAT(too_many.output, HasSubstr("--rearranged: 4 is more than the 3 unseen maps"));
+  const CommandResult negative =
+      run_command(snakebot_command("report " + out + " --rearranged -1"));
+  EXPECT_EQ(negative.exit_code, 2) << negative.output;
+  EXPECT_THAT(negative.output, HasSubstr("--rearranged"));
   const CommandResult none = run_command(snakebot_command("report"));
   EXPECT_EQ(none.exit_code, 2) << none.output;
   EXPECT_THAT(none.output, HasSubstr("needs an experiment folder DIR or --run RUN_DIR"));
