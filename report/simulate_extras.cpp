@@ -208,7 +208,7 @@ std::string rearranged_note(const std::vector<UnseenTrial>& trials) {
          "the right wall, the second on the left, each over its own stretch of the corridor) or "
          "shifted (both groups on their own walls, moved toward the start by the first group's "
          "length, 0.15 of the way in the paper's corridor); widths, protrusion and height as "
-         "evolved. " +
+         "evolved. By map: " +
          arrangements_text(trials) + ".";
 }
 

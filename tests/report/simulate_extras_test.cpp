@@ -105,7 +105,7 @@ TEST_F(SimulationReportTest, RobustnessFigure6AndEq1InTheReport) {
   EXPECT_NE(extras.robustness_note.find("1 of the 2 maps have their tall boxes rearranged"),
             std::string::npos)
       << extras.robustness_note;
-  EXPECT_NE(extras.robustness_note.find("map 0 as evolved; map 1 sides swapped."),
+  EXPECT_NE(extras.robustness_note.find("By map: map 0 as evolved; map 1 sides swapped."),
             std::string::npos)
       << extras.robustness_note;
 
