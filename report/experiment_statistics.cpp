@@ -193,6 +193,8 @@ std::vector<ApproachStatistics> table2(const ExperimentFolder& ex, const ReportO
     s.successes = static_cast<int>(std::count_if(
         best.begin(), best.end(), [&](double f) { return f > options.success_threshold; }));
     s.success_percent = best.empty() ? 0.0 : 100.0 * s.successes / static_cast<double>(best.size());
+    s.at_exit = static_cast<int>(
+        std::count_if(best.begin(), best.end(), [](double f) { return f >= kExitFitness; }));
 
     set_population(s, a, options);
     if (s.population && s.finished_runs > 0) s.effort = effort_of(a, *s.population, options);

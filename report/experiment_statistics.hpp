@@ -37,6 +37,7 @@ struct ApproachStatistics {
   int finished_runs = 0;           // summary.json status "finished" (the sample)
   SampleSummary best_of_run;
   int successes = 0;           // finished runs whose best-of-run fitness > threshold
+  int at_exit = 0;             // finished runs whose best-of-run reached kExitFitness (the cap)
   double success_percent = 0;  // 100 · successes / finished_runs
   std::optional<int> population;
   std::string population_source;  // "--population", "config.toml" or why it is unknown

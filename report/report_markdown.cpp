@@ -192,6 +192,8 @@ std::string table2_markdown(const std::vector<ApproachStatistics>& rows, const R
   s += line("Runs with fitness > " + threshold, [&](const ApproachStatistics& r) {
     return if_any(r, std::to_string(r.successes) + " (" + fmt("%.1f", r.success_percent) + "%)");
   });
+  s += line("Runs at 120 (the exit)",
+            [&](const ApproachStatistics& r) { return if_any(r, std::to_string(r.at_exit)); });
   s += line("Computational effort E (z = " + fmt("%g", 100.0 * o.effort_z) + "%)",
             [&](const ApproachStatistics& r) { return if_any(r, effort_text(r)); });
   s += line("Population M", [](const ApproachStatistics& r) {

@@ -22,6 +22,10 @@ struct DesignedRuns {
   std::vector<std::string> shared_stage1;
 };
 
+// The fitness of a trial that reaches the corridor's exit: the cap of the paper's task (a run
+// stops once its best reaches it), the "runs at 120" of Table 2.
+inline constexpr double kExitFitness = 120.0;
+
 struct ReportOptions {
   double success_threshold = 100.0;  // fitness a run must exceed to count as successful
   double effort_z = 0.99;            // wanted probability of success for Koza's effort

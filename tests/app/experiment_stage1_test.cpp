@@ -84,8 +84,8 @@ TEST(ExperimentStage1, PairedArmsStartStage2FromOneStage1RunEach) {
   EXPECT_THAT(runs, HasSubstr(",evaluations,"));
   EXPECT_THAT(
       runs,
-      HasSubstr("," + std::to_string(evaluations(stage1_summary) + evaluations(seeding_summary)) +
-                ","));
+      HasSubstr(std::string(",") +
+                std::to_string(evaluations(stage1_summary) + evaluations(seeding_summary)) + ","));
   const std::string pairs = slurp(out + "/report/pairwise_tests.csv");
   EXPECT_THAT(pairs, HasSubstr("seeding,gt,wilcoxon_signed_rank"));
   EXPECT_THAT(pairs, HasSubstr("mann_whitney"));

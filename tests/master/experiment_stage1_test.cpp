@@ -84,7 +84,7 @@ TEST(ExperimentStage1, SharedArmsSeedStage2FromOneStage1RunPerRunIndex) {
     const ExperimentTask& s = e.stage1_runs[static_cast<std::size_t>(r)];
     EXPECT_EQ(s.arm, "stage1");
     EXPECT_EQ(s.run, r);
-    EXPECT_EQ(s.dir, "/tmp/out/stage1/run-0" + std::to_string(r));
+    EXPECT_EQ(s.dir, std::string("/tmp/out/stage1/run-0") + std::to_string(r));
     EXPECT_EQ(s.config.stages, RunStages::Stage1);
     EXPECT_EQ(s.config.approach, Approach::Seeding);
     EXPECT_TRUE(s.config.seed_pool.empty());

@@ -30,6 +30,8 @@ TEST_F(ExperimentStatisticsTest, Table2Values) {
   EXPECT_DOUBLE_EQ(c.best_of_run.median, 50.0);
   EXPECT_EQ(c.successes, 1);
   EXPECT_DOUBLE_EQ(c.success_percent, 25.0);
+  EXPECT_EQ(c.at_exit, 0);
+  EXPECT_EQ(rows[1].at_exit, 1);  // gt's 125
   ASSERT_TRUE(c.population.has_value());
   EXPECT_EQ(*c.population, 20);
   // One run of four succeeds at generation 4: P = 0.25, R = ceil(ln 0.01 / ln 0.75) = 17,

@@ -22,7 +22,7 @@ TEST_F(ReportCsvTest, Table2AndTheTestsHoldTheRobustValue) {
             std::string::npos)
       << csv;
   EXPECT_NE(csv.find(",4,10,12.75,8,11.6"), std::string::npos) << csv;
-  EXPECT_NE(table2_csv(table2(ex, {})).find(",0,0,,,,\n"), std::string::npos);
+  EXPECT_NE(table2_csv(table2(ex, {})).find(",0,0,,,,,"), std::string::npos);
   const std::string mw = pairwise_csv(tests);
   EXPECT_EQ(mw.substr(0, mw.find('\n')),
             "metric,approach_a,approach_b,test,n_a,n_b,u_a,u_b,w_plus,w_minus,zero_differences,z,"
