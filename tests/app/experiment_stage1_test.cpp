@@ -111,10 +111,22 @@ TEST(ExperimentStage1, ATaskWaitsWhileAnotherProcessHoldsTheStage1Folder) {
   const std::string out = scratch_dir("experiment_stage1_wait") + "/exp";
   const std::string stage1 = out + "/stage1/run-00";
   fs::create_directories(stage1);
-  // Another process holds the stage-1 folder for 3 s (flock(1), as a snakebot would).
-  const CommandResult r =
-      run_command("(flock " + stage1 + "/run.lock sleep 3 &) ; sleep 0.5; " +
-                  snakebot_command(kSharedSmoke + " --out " + out + " --task 2"));
+  // Another process holds the stage-1 folder (flock(1), as a snakebot would) until the task has
+  // said it waits: events, not wall-clock time, order the two, on a fast machine or a loaded one.
+  // The loops are bounded (60 s) so that a failure ends rather than hangs.
+  const std::string lock = stage1 + "/run.lock";
+  const std::string go = out + "/release";
+  const std::string log = out + "/task.log";
+  const std::string script =
+      std::string("(flock ") + lock + " sh -c 'i=0; while [ ! -e " + go +
+      " ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i+1)); done' &) ; "
+      "i=0; while flock -n " +
+      lock + " true && [ $i -lt 600 ]; do sleep 0.1; i=$((i+1)); done; " +
+      snakebot_command(kSharedSmoke + " --out " + out + " --task 2") + " > " + log +
+      " 2>&1 & task=$!; i=0; while ! grep -q 'waiting for that process' " + log +
+      " 2>/dev/null && [ $i -lt 600 ]; do sleep 0.1; i=$((i+1)); done; touch " + go +
+      "; wait $task; status=$?; cat " + log + "; exit $status";
+  const CommandResult r = run_command(script);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("in use by another snakebot process"));
   EXPECT_THAT(r.output, HasSubstr("waiting for that process to finish it"));
