@@ -125,8 +125,9 @@ std::optional<int> success_generation(const RunFolder& run, double threshold) {
 ExperimentFolder against_design(const ExperimentFolder& ex,
                                 const std::optional<DesignedRuns>& design) {
   if (!design) return ex;
-  ExperimentFolder out;
-  out.dir = ex.dir;
+  // Everything but the arms as found (the shared stage-1 runs included).
+  ExperimentFolder out = ex;
+  out.arms.clear();
   for (const std::string& name : design->arms) {
     const auto found = std::find_if(ex.arms.begin(), ex.arms.end(),
                                     [&](const ArmRuns& a) { return a.name == name; });
@@ -195,6 +196,13 @@ std::vector<ApproachStatistics> table2(const ExperimentFolder& ex, const ReportO
     s.success_percent = best.empty() ? 0.0 : 100.0 * s.successes / static_cast<double>(best.size());
     s.at_exit = static_cast<int>(
         std::count_if(best.begin(), best.end(), [](double f) { return f >= kExitFitness; }));
+    for (const RunFolder& r : a.runs) {
+      if (!r.finished()) continue;
+      if (!r.summary->best_trials)
+        ++s.best_terrain_unknown;
+      else if (r.summary->best_trials->scene.terrain == Terrain::Smooth)
+        ++s.best_on_smooth;
+    }
 
     set_population(s, a, options);
     if (s.population && s.finished_runs > 0) s.effort = effort_of(a, *s.population, options);

@@ -36,8 +36,12 @@ struct ApproachStatistics {
   std::optional<int> design_runs;  // runs the design has for this arm (none without a design)
   int finished_runs = 0;           // summary.json status "finished" (the sample)
   SampleSummary best_of_run;
-  int successes = 0;           // finished runs whose best-of-run fitness > threshold
-  int at_exit = 0;             // finished runs whose best-of-run reached kExitFitness (the cap)
+  int successes = 0;  // finished runs whose best-of-run fitness > threshold
+  int at_exit = 0;    // finished runs whose best-of-run reached kExitFitness (the cap)
+  // Finished runs whose best genome scored its best-of-run on smooth terrain (the curriculum's
+  // rough terrain was not yet on, or never came), and those whose summary does not say.
+  int best_on_smooth = 0;
+  int best_terrain_unknown = 0;
   double success_percent = 0;  // 100 · successes / finished_runs
   std::optional<int> population;
   std::string population_source;  // "--population", "config.toml" or why it is unknown

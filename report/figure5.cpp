@@ -16,6 +16,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The series name of a shared stage 1 (experiment.shared_stage1): its runs drawn once, in a colour
+// of their own, as fig5_stage1_shared.dat.
+constexpr const char* kSharedSeries = "shared";
+
 // Each arm's colour: the paper's three approaches keep theirs; other arms (ablations such as
 // gt-literal) take the next of a few more, in their order.
 class Palette {
@@ -25,6 +29,7 @@ class Palette {
       if (a.name != "canonical" && a.name != "seeding" && a.name != "gt") others_.push_back(a.name);
   }
   std::string of(const std::string& arm) const {
+    if (arm == kSharedSeries) return "#6a3d9a";
     if (arm == "canonical") return "#303030";
     if (arm == "seeding") return "#0040c0";
     if (arm == "gt") return "#c02020";
@@ -59,28 +64,58 @@ struct Panel {
   std::vector<StageSeries> series;
 };
 
+// "a", "a and b", "a, b and c".
+std::string name_list(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out;
+}
+
+// Whether `arm` is one of the design's arms that share a stage 1.
+bool shares_stage1(const std::vector<std::string>& shared, const std::string& arm) {
+  return std::find(shared.begin(), shared.end(), arm) != shared.end();
+}
+
 // Panels in the paper's order: the one-stage arms' corridor (canonical), stage 1 of the
-// two-stage arms, then their corridor stages.
-std::vector<Panel> arrange_panels(const ExperimentFolder& ex, Figure5X axis) {
+// two-stage arms, then their corridor stages. The arms that share a stage 1 (`shared`) would each
+// draw the same stage-1 runs: those are drawn once, from the experiment's stage-1 folder.
+std::vector<Panel> arrange_panels(const ExperimentFolder& ex, Figure5X axis,
+                                  const std::vector<std::string>& shared) {
   std::vector<Panel> one_stage, two_stage;
   Panel stage1{"", false, false, {}};
+  std::vector<std::string> sharing;
   for (const ArmRuns& a : ex.arms) {
     StageSeries s2 = collect_series(a, Stage::Sensing, axis);
     StageSeries s1 = collect_series(a, Stage::Locomotion, axis);
+    const bool paired = shares_stage1(shared, a.name) && !ex.stage1.empty();
     // An arm with a stage 1 is two-staged, whatever its name (arms such as "gt-literal").
-    const bool two_staged = !s1.empty();
+    const bool two_staged = !s1.empty() || paired;
     if (!s2.empty())
       (two_staged ? two_stage : one_stage)
           .push_back({a.name + (two_staged ? ": stage 2 (corridor)" : " (corridor)"),
                       true,
                       two_staged,
                       {s2}});
-    if (two_staged) stage1.series.push_back(std::move(s1));
+    if (paired)
+      sharing.push_back(a.name);
+    else if (two_staged)
+      stage1.series.push_back(std::move(s1));
+  }
+  if (!sharing.empty()) {
+    StageSeries s1 = collect_series(ArmRuns{kSharedSeries, ex.stage1}, Stage::Locomotion, axis);
+    if (!s1.empty()) stage1.series.insert(stage1.series.begin(), std::move(s1));
   }
   std::vector<Panel> panels = one_stage;
   if (!stage1.series.empty()) {
-    stage1.title = stage1.series.size() == 1 ? stage1.series[0].approach + ": stage 1 (plain)"
-                                             : "stage 1 (plain, sensorless)";
+    if (stage1.series.size() == 1 && sharing.empty())
+      stage1.title = stage1.series[0].approach + ": stage 1 (plain)";
+    else if (stage1.series.size() == 1)
+      // Short enough for a panel's width: two arms by name, more as "shared".
+      stage1.title = sharing.size() <= 2 ? "stage 1 (plain) of " + name_list(sharing)
+                                         : "stage 1 (plain, shared)";
+    else
+      stage1.title = "stage 1 (plain, sensorless)";
     panels.push_back(stage1);
   }
   panels.insert(panels.end(), two_stage.begin(), two_stage.end());
@@ -100,17 +135,25 @@ std::vector<LegendEntry> figure5_legend(const ExperimentFolder& ex,
         for (const RunCurve& r : *set)
           any_rough = any_rough || r.rough_from.has_value();
     }
-  for (const ArmRuns& a : ex.arms) {
+  const auto add_arm = [&](const std::string& name, const std::string& label,
+                           const std::vector<RunFolder>& runs) {
     int finished = 0;
-    for (const RunFolder& r : a.runs)
+    for (const RunFolder& r : runs)
       finished += r.finished() && !r.rows.empty() ? 1 : 0;
     if (finished > 0)
-      legend.push_back({LegendSample::Line, "lw 2.5", palette.of(a.name),
-                        a.name + ": " + std::to_string(finished) + " finished run" +
-                            (finished == 1 ? "" : "s")});
-  }
+      legend.push_back(
+          {LegendSample::Line, "lw 2.5", palette.of(name),
+           label + ": " + std::to_string(finished) + " finished run" + (finished == 1 ? "" : "s")});
+  };
+  for (const ArmRuns& a : ex.arms)
+    add_arm(a.name, a.name, a.runs);
+  const bool shared_drawn = std::any_of(panels.begin(), panels.end(), [](const Panel& p) {
+    return std::any_of(p.series.begin(), p.series.end(),
+                       [](const StageSeries& s) { return s.approach == kSharedSeries; });
+  });
+  if (shared_drawn) add_arm(kSharedSeries, "stage 1", ex.stage1);
   legend.push_back({LegendSample::Line, "lw 2.5", "#606060", "median of best so far"});
-  legend.push_back({LegendSample::Box, "", "#cfcfcf", "interquartile range of best so far"});
+  legend.push_back({LegendSample::Box, "", "#cfcfcf", "interquartile band"});
   legend.push_back({LegendSample::Line, "lw 1.2 dt 2", "#606060", "median best of generation"});
   legend.push_back({LegendSample::Line, "lw 0.5", "#a0a0a0", "single runs: best so far"});
   if (any_unfinished)
@@ -258,10 +301,11 @@ std::string panel_commands(const Panel& p, std::size_t i,
 }  // namespace
 
 FigureResult write_figure5(const ExperimentFolder& ex, const fs::path& out_dir, Rendering rendering,
-                           double threshold, Figure5X axis) {
+                           double threshold, Figure5X axis,
+                           const std::vector<std::string>& shared_stage1) {
   fs::create_directories(out_dir);
   const Palette palette(ex);
-  const std::vector<Panel> panels = arrange_panels(ex, axis);
+  const std::vector<Panel> panels = arrange_panels(ex, axis, shared_stage1);
   // The quartiles, and the corridor panels' x range.
   std::vector<std::vector<SeriesQuartiles>> quartiles;
   double corridor_x = 0.0;

@@ -81,7 +81,8 @@ ReportResult write_report(const ExperimentFolder& found, const fs::path& out_dir
   result.markdown = out_dir / "report.md";
   write_statistics_csvs(out_dir, ex, options, stats, tests);
   result.figure5 =
-      write_figure5(ex, out_dir, options.rendering, options.success_threshold, options.figure5_x);
+      write_figure5(ex, out_dir, options.rendering, options.success_threshold, options.figure5_x,
+                    options.design ? options.design->shared_stage1 : std::vector<std::string>{});
   write_robustness_csvs(out_dir, extras);
   write_text_file(result.markdown, report_page(ex, options, extras, stats, tests, missing,
                                                !robust.empty(), result.figure5));

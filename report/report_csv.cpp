@@ -13,7 +13,7 @@ std::string table2_csv(const std::vector<ApproachStatistics>& rows) {
       "approach,total_runs,finished_runs,average,median,std,min,max,runs_above_threshold,"
       "percent_above_threshold,population,effort,effort_generation,effort_runs_needed,"
       "robust_runs,robust_trials,robust_average,robust_median,robust_std,design_runs,"
-      "runs_at_120\n";
+      "runs_at_120,best_on_smooth_terrain\n";
   char buf[512];
   for (const auto& r : rows) {
     const std::string effort =
@@ -34,7 +34,8 @@ std::string table2_csv(const std::vector<ApproachStatistics>& rows) {
       std::snprintf(buf, sizeof buf, "0,0,,,,");
     s += buf;
     s += (r.design_runs ? std::to_string(*r.design_runs) : std::string()) + "," +
-         std::to_string(r.at_exit) + "\n";
+         std::to_string(r.at_exit) + "," +
+         (r.best_terrain_unknown > 0 ? std::string() : std::to_string(r.best_on_smooth)) + "\n";
   }
   return s;
 }

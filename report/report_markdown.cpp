@@ -194,6 +194,12 @@ std::string table2_markdown(const std::vector<ApproachStatistics>& rows, const R
   });
   s += line("Runs at 120 (the exit)",
             [&](const ApproachStatistics& r) { return if_any(r, std::to_string(r.at_exit)); });
+  s += line("Runs whose best is on smooth terrain", [&](const ApproachStatistics& r) {
+    return if_any(r, std::to_string(r.best_on_smooth) +
+                         (r.best_terrain_unknown > 0
+                              ? " (" + std::to_string(r.best_terrain_unknown) + " unknown)"
+                              : std::string()));
+  });
   s += line("Computational effort E (z = " + fmt("%g", 100.0 * o.effort_z) + "%)",
             [&](const ApproachStatistics& r) { return if_any(r, effort_text(r)); });
   s += line("Population M", [](const ApproachStatistics& r) {
@@ -248,7 +254,12 @@ std::string table2_section(const std::vector<ApproachStatistics>& stats,
       "Best-of-run fitness is summary.json's `best_fitness` of each finished run. Std. dev. is "
       "the sample standard deviation (divisor n − 1). A run counts as successful when its "
       "best-of-run fitness exceeds " +
-      threshold + ".\n\n";
+      threshold +
+      ". **Runs whose best is on smooth terrain**: the best genome scored its best-of-run "
+      "before the corridor's rough terrain was on (summary.json `best_terrain`): the curriculum "
+      "switches it on once a best of `fitness.rough_threshold` is reached, and a run that reaches "
+      "120 first ends there, as the paper's termination rule says, so such a best-of-run never "
+      "met the rough terrain (the robust value re-runs it on rough maps).\n\n";
   if (re_evaluated)
     md +=
         "Robust value: under chaotic physics a best-of-run fitness is partly luck (one lucky "
@@ -324,8 +335,10 @@ std::string figure5_section(const FigureResult& figure5, const ReportOptions& op
     md += "Figure 5 was not rendered: " + figure5.message + "\n\n";
   md +=
       "Panels in the paper's order: canonical GP's corridor, stage 1 (sensorless, on the plain) "
-      "of the two-stage approaches, then their corridor stages (other arms after), their colours "
-      "as in the legend; with an odd number of panels the legend takes the last cell. Against " +
+      "of the two-stage approaches (a stage 1 that approaches share, the design's "
+      "`shared_stage1`, drawn once, its runs `stage1/run-NN`), then their corridor stages (other "
+      "arms after), their colours as in the legend; with an odd number of panels the legend takes "
+      "the last cell. Against " +
       std::string(options.figure5_x == Figure5X::Evaluations
                       ? "the cumulative evaluations (genome × trial fitness values; over both "
                         "stages, so a corridor stage after a stage 1 starts where it ended)"

@@ -89,6 +89,10 @@ TEST(ExperimentStage1, PairedArmsStartStage2FromOneStage1RunEach) {
   const std::string pairs = slurp(out + "/report/pairwise_tests.csv");
   EXPECT_THAT(pairs, HasSubstr("seeding,gt,wilcoxon_signed_rank"));
   EXPECT_THAT(pairs, HasSubstr("mann_whitney"));
+  // Figure 5 draws the shared stage 1 once.
+  EXPECT_TRUE(fs::exists(out + "/report/fig5_stage1_shared.dat"));
+  EXPECT_FALSE(fs::exists(out + "/report/fig5_stage1_gt.dat"));
+  EXPECT_THAT(slurp(out + "/report/fig5.gp"), HasSubstr("stage 1 (plain) of seeding and gt"));
 }
 
 TEST(ExperimentStage1, ATaskAloneRunsItsStage1AndTheOtherArmReusesIt) {

@@ -32,6 +32,8 @@ TEST_F(ExperimentStatisticsTest, Table2Values) {
   EXPECT_DOUBLE_EQ(c.success_percent, 25.0);
   EXPECT_EQ(c.at_exit, 0);
   EXPECT_EQ(rows[1].at_exit, 1);  // gt's 125
+  EXPECT_EQ(c.best_on_smooth, 0);
+  EXPECT_EQ(c.best_terrain_unknown, 4) << "the fixture's summaries have no best_trials";
   ASSERT_TRUE(c.population.has_value());
   EXPECT_EQ(*c.population, 20);
   // One run of four succeeds at generation 4: P = 0.25, R = ceil(ln 0.01 / ln 0.75) = 17,
@@ -74,6 +76,39 @@ TEST_F(ExperimentStatisticsTest, Table2HasTheRobustValueAndMannWhitneyOnBothMetr
   EXPECT_EQ(pairwise_tests(ex).size(), 1u);
 }
 
+// A run that reached 120 before the curriculum's rough terrain came, or never got it, found its
+// best on smooth terrain: Table 2 counts those runs; a summary without best_trials is unknown.
+TEST_F(ExperimentStatisticsTest, CountsTheRunsWhoseBestIsOnSmoothTerrain) {
+  fs::remove_all(dir_);
+  const auto run = [&](int index, double best, std::optional<Terrain> terrain, RunStatus status) {
+    RunSummary s = testing::corridor_summary(best, 3, status);
+    if (terrain) {
+      BestTrials b;
+      b.scene.kind = SceneKind::Corridor;
+      b.scene.terrain = *terrain;
+      b.scene.map_seed = 3;
+      b.trial_seeds = {7};
+      s.best_trials = b;
+    }
+    testing::write_run_folder(run_folder_path(dir_, "gt", index), s,
+                              {testing::stats_row(Stage::Sensing, 0, best)},
+                              {"run.approach=\"gt\""});
+  };
+  run(0, 120, Terrain::Smooth, RunStatus::Finished);
+  run(1, 55, Terrain::Smooth, RunStatus::Finished);
+  run(2, 120, Terrain::Rough, RunStatus::Finished);
+  run(3, 90, Terrain::Smooth, RunStatus::Stopped);  // not finished: not counted
+  run(4, 80, std::nullopt, RunStatus::Finished);
+  const std::vector<ApproachStatistics> rows = table2(read_experiment_folder(dir_), {});
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].best_on_smooth, 2);
+  EXPECT_EQ(rows[0].best_terrain_unknown, 1);
+  EXPECT_EQ(rows[0].at_exit, 2);
+  const std::string md = table2_markdown(rows, {});
+  EXPECT_NE(md.find("| Runs whose best is on smooth terrain | 2 (1 unknown) |"), std::string::npos)
+      << md;
+}
+
 TEST_F(ExperimentStatisticsTest, ArmsSharingStageOneArePairedAndHolmAdjustsEachMetric) {
   // seeding: 80, 104, 122 in runs 0..2 (gt: 90, 110, 125) and 70 in run 3, which gt lacks.
   testing::write_linear_run(dir_, "seeding", 0, 80, 4, 3);
@@ -82,7 +117,10 @@ TEST_F(ExperimentStatisticsTest, ArmsSharingStageOneArePairedAndHolmAdjustsEachM
   testing::write_linear_run(dir_, "seeding", 3, 70, 4, 3);
   const DesignedRuns design{
       "exp/experiment.toml", {"canonical", "seeding", "gt"}, 4, {"seeding", "gt"}};
-  const ExperimentFolder ex = against_design(read_experiment_folder(dir_), design);
+  ExperimentFolder found = read_experiment_folder(dir_);
+  found.stage1.push_back(found.arms[0].runs[0]);
+  const ExperimentFolder ex = against_design(found, design);
+  EXPECT_EQ(ex.stage1.size(), 1u) << "the shared stage-1 runs are kept";
   // Robust values: seeding's runs 0, 1 and 3; gt's 0..2 (40, 50, 60); canonical 5, 7, 9, 30.
   std::vector<RunRobustValue> robust = testing::fixture_robust_values();
   robust.push_back({"seeding", 0, 10, 45.0});

@@ -169,9 +169,9 @@ TEST_F(Figure5Test, MedianAndInterquartileBandOfBestSoFar) {
         << column;
   EXPECT_NE(gp.find(file + "(atmost($10)) with lines lw 0.5 lc rgb '#b0303030' dt 2"),
             std::string::npos);
-  for (const char* entry : {"'median of best so far'", "'interquartile range of best so far'",
-                            "'median best of generation'", "'single runs: best so far'",
-                            "'unfinished runs'", "'canonical: 3 finished runs'"})
+  for (const char* entry :
+       {"'median of best so far'", "'interquartile band'", "'median best of generation'",
+        "'single runs: best so far'", "'unfinished runs'", "'canonical: 3 finished runs'"})
     EXPECT_EQ(count(gp, entry), 1u) << entry;
 }
 
@@ -189,6 +189,56 @@ TEST_F(Figure5Test, ManyRunsAreDrawnFainter) {
   EXPECT_EQ(count(gp, "with lines lw 0.5 lc rgb '#d0c02020'"), 10u) << gp;
   EXPECT_EQ(count(gp, "with lines lw 0.5 lc rgb '#b0c02020'"), 10u) << gp;
   EXPECT_EQ(count(gp, "lw 0.5 lc rgb '#d0"), 30u);
+}
+
+// Arms that share a stage 1 (experiment.shared_stage1) draw its runs once, from DIR/stage1, in a
+// colour of their own; an arm with a stage 1 of its own keeps its series beside them.
+TEST_F(Figure5Test, ASharedStage1IsDrawnOnce) {
+  fs::remove_all(dir_);
+  for (int i = 0; i < 3; ++i) {
+    std::vector<StatsRow> rows;
+    for (int g = 0; g < 4; ++g)
+      rows.push_back(
+          testing::stats_row(Stage::Locomotion, static_cast<std::uint32_t>(g), 30.0 + g + i));
+    RunSummary s =
+        testing::corridor_summary(33 + i, 3, i == 2 ? RunStatus::Stopped : RunStatus::Finished);
+    s.stage = Stage::Locomotion;
+    testing::write_run_folder(dir_ / kSharedStage1Folder / run_folder_name(i), s, rows,
+                              {"run.approach=\"seeding\"", "run.stages=\"stage1\""});
+  }
+  for (const char* arm : {"seeding", "gt"})
+    for (int i = 0; i < 2; ++i)
+      write_run(dir_, arm, i, {40, 50}, 0, -1);
+  write_run(dir_, "gt-literal", 0, {40, 50}, 3, -1);
+  ExperimentFolder ex = read_experiment_folder(dir_);
+  attach_shared_stage1(ex, {"seeding", "gt"});
+  write_figure5(ex, dir_, Rendering::ScriptsOnly, 100.0, Figure5X::Generations, {"seeding", "gt"});
+  const std::string gp = slurp(dir_ / "fig5.gp");
+  EXPECT_EQ(after_each(gp, "set title '", "'"),
+            (std::vector<std::string>{
+                "(a) stage 1 (plain, sensorless)", "(b) seeding: stage 2 (corridor)",
+                "(c) gt: stage 2 (corridor)", "(d) gt-literal: stage 2 (corridor)"}))
+      << gp;
+  EXPECT_TRUE(fs::exists(dir_ / "fig5_stage1_shared.dat"));
+  EXPECT_TRUE(fs::exists(dir_ / "fig5_stage1_gt-literal.dat"));
+  EXPECT_FALSE(fs::exists(dir_ / "fig5_stage1_seeding.dat"));
+  EXPECT_FALSE(fs::exists(dir_ / "fig5_stage1_gt.dat"));
+  // The three stage-1 runs, the stopped one dashed and outside the quartiles.
+  EXPECT_EQ(count(gp, "'fig5_stage1_shared.dat' using 1:"), 6u) << "3 runs, the band, 2 medians";
+  const std::string data = slurp(dir_ / "fig5_stage1_shared.dat");
+  EXPECT_NE(data.substr(0, data.find('\n')).find("finished:2 unfinished:1"), std::string::npos)
+      << data;
+  EXPECT_NE(gp.find("with lines lw 2.5 lc rgb '#6a3d9a'"), std::string::npos) << gp;
+  EXPECT_EQ(count(gp, "'stage 1: 2 finished runs'"), 1u) << gp;
+  EXPECT_EQ(count(gp, "'seeding: 2 finished runs'"), 1u);
+
+  // Shared alone, the panel names the arms that share it.
+  fs::remove_all(dir_ / "gt-literal");
+  ex = read_experiment_folder(dir_);
+  attach_shared_stage1(ex, {"seeding", "gt"});
+  write_figure5(ex, dir_, Rendering::ScriptsOnly, 100.0, Figure5X::Generations, {"seeding", "gt"});
+  EXPECT_EQ(after_each(slurp(dir_ / "fig5.gp"), "set title '", "'")[0],
+            "(a) stage 1 (plain) of seeding and gt");
 }
 
 TEST_F(Figure5Test, GenerationTicksAreIntegers) {

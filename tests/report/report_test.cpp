@@ -67,9 +67,10 @@ TEST_F(ReportTest, MarkdownAndCsvHoldTheValues) {
             "approach,total_runs,finished_runs,average,median,std,min,max,runs_above_threshold,"
             "percent_above_threshold,population,effort,effort_generation,effort_runs_needed,"
             "robust_runs,robust_trials,robust_average,robust_median,robust_std,design_runs,"
-            "runs_at_120");
+            "runs_at_120,best_on_smooth_terrain");
   EXPECT_NE(csv.find("\ncanonical,4,4,56.25,50,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",20,1700,4,17,0,0,,,,,0\n"), std::string::npos) << csv;
+  // The fixture's summaries do not say where their best was found: the last cell is empty.
+  EXPECT_NE(csv.find(",20,1700,4,17,0,0,,,,,0,\n"), std::string::npos) << csv;
   const std::string mw = slurp(dir_ / "report" / "pairwise_tests.csv");
   EXPECT_NE(mw.find("\nbest_of_run,canonical,gt,mann_whitney,4,3,1,11,,,,0,0.11428571428571"),
             std::string::npos)
@@ -229,7 +230,7 @@ TEST_F(ReportTest, APartialExperimentIsCountedAgainstItsDesign) {
   EXPECT_NE(runs.find("\ngt,05,missing,"), std::string::npos) << runs;
   const std::string csv = slurp(dir_ / "report" / "table2.csv");
   EXPECT_NE(csv.find("\nseeding,0,0,"), std::string::npos) << csv;
-  EXPECT_NE(csv.find(",0,0,,,,6,0\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0,0,,,,6,0,0\n"), std::string::npos) << csv;
 
   // An arm found on disk that the design does not have stays, after the design's arms.
   o.design = DesignedRuns{"exp/experiment.toml", {"gt"}, 3, {}};
