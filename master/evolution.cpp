@@ -194,6 +194,7 @@ class Engine {
   EvolveOutcome run_loop() {
     session_start_ = Clock::now();
     session_cpu_start_ = process_cpu_seconds();
+    workers_at_session_start_ = evaluator_.worker_usage();
     wall_at_session_start_ = s_.wall_seconds;
     // A fresh stage's generation 0 has not been evaluated yet (no fitness values).
     if (s_.fitness.size() != s_.population.size()) {
@@ -413,7 +414,8 @@ class Engine {
   SessionUsage session_usage() const {
     const ProcessUsage self = process_usage();
     return SessionUsage{evaluator_.ranks(), self.cpu_seconds - session_cpu_start_,
-                        self.peak_rss_mib, evaluator_.worker_usage()};
+                        self.peak_rss_mib,
+                        usage_since(evaluator_.worker_usage(), workers_at_session_start_)};
   }
 
   void log_usage() {
@@ -538,6 +540,7 @@ class Engine {
   std::shared_ptr<spdlog::logger> log_;
   Clock::time_point session_start_;
   double session_cpu_start_ = 0;
+  std::vector<RankUsage> workers_at_session_start_;  // their last reports before this session
   double wall_at_session_start_ = 0;
   std::size_t generations_this_session_ = 0;
 };

@@ -3,6 +3,7 @@
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_sinks.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -82,6 +83,18 @@ bool record_hall_of_fame(const std::string& dir, const RunConfig& config, Checkp
     return false;
   write_hall_of_fame(dir, *s.hall_of_fame);
   return true;
+}
+
+std::vector<RankUsage> usage_since(const std::vector<RankUsage>& now,
+                                   const std::vector<RankUsage>& start) {
+  std::vector<RankUsage> out = now;
+  for (RankUsage& w : out) {
+    const auto before = std::find_if(start.begin(), start.end(),
+                                     [&](const RankUsage& s) { return s.rank == w.rank; });
+    if (before != start.end())
+      w.usage.cpu_seconds = std::max(0.0, w.usage.cpu_seconds - before->usage.cpu_seconds);
+  }
+  return out;
 }
 
 void set_session_usage(RunSummary& r, const SessionUsage& u) {

@@ -49,13 +49,20 @@ HallOfFame new_hall_of_fame(const RunConfig& config);
 bool record_hall_of_fame(const std::string& dir, const RunConfig& config, CheckpointState& s);
 
 // This session's processes: the master's CPU time since the session began (s) and its peak
-// memory (MiB), and the worker ranks' use as they last reported it.
+// memory (MiB), and the worker ranks' use as they last reported it (their CPU since the session
+// began: usage_since()).
 struct SessionUsage {
   int ranks = 1;  // the master included
   double master_cpu_seconds = 0;
   double master_peak_rss_mib = 0;
   std::vector<RankUsage> workers;
 };
+
+// The worker ranks' use in `now` counted from `start` (their last reports when the session began):
+// CPU seconds minus the same rank's in `start` (none there: all of it), peak memory as it is.
+// Worker processes outlive a run (an experiment's runs one after another), so this is the run's.
+std::vector<RankUsage> usage_since(const std::vector<RankUsage>& now,
+                                   const std::vector<RankUsage>& start);
 
 // Puts `u` into summary.json's content: ranks, the master's figures, one entry per worker rank
 // (nothing for a rank that has not replied).

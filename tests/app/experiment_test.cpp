@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <sstream>
 #include <string>
@@ -33,6 +35,17 @@ TEST(Experiment, RunsEveryPairThenSkipsThemWhenRunAgain) {
   EXPECT_TRUE(fs::exists(out + "/experiment.toml"));
   // Different runs got different seeds, hence different results.
   EXPECT_NE(slurp(out + "/gt/run-00/stats.csv"), slurp(out + "/gt/run-01/stats.csv"));
+  // The workers serve every run in turn; each run's summary counts their CPU during that run
+  // alone. A worker is one thread, so that is at most the run's wall time (0.3 s of slack for
+  // the moments between two runs); counted from the workers' start, the later runs would exceed it.
+  for (const char* run :
+       {"canonical/run-01", "seeding/run-00", "seeding/run-01", "gt/run-00", "gt/run-01"}) {
+    const auto summary = nlohmann::json::parse(slurp(out + "/" + run + "/summary.json"));
+    const double wall = summary.at("wall_seconds").get<double>();
+    ASSERT_EQ(summary.at("worker_cpu_seconds").size(), 2u) << run;
+    for (const auto& cpu : summary.at("worker_cpu_seconds"))
+      EXPECT_LE(cpu.get<double>(), wall + 0.3) << run;
+  }
   const CommandResult again = run_command(snakebot_command(cmd));
   EXPECT_EQ(again.exit_code, 0);
   EXPECT_THAT(again.output, HasSubstr("gt/run-01 finished already, skipped"));

@@ -224,6 +224,24 @@ TEST(Records, SessionUsageGivesEachWorkerRankItsPlace) {
   EXPECT_TRUE(r.worker_cpu_seconds.empty());
 }
 
+// A worker process serves run after run (an experiment): a run's CPU counts from the workers'
+// reports when its session began; a rank that had not reported then counts whole; memory is the
+// process's peak.
+TEST(Records, UsageSinceCountsWorkerCpuFromTheSessionStart) {
+  const std::vector<RankUsage> start = {RankUsage{1, ProcessUsage{100.0, 18}},
+                                        RankUsage{2, ProcessUsage{98.5, 19}}};
+  const std::vector<RankUsage> now = {RankUsage{2, ProcessUsage{120.0, 21}},
+                                      RankUsage{1, ProcessUsage{130.25, 18}},
+                                      RankUsage{3, ProcessUsage{4.0, 17}}};
+  const std::vector<RankUsage> since = usage_since(now, start);
+  EXPECT_EQ(since, (std::vector<RankUsage>{RankUsage{2, ProcessUsage{21.5, 21}},
+                                           RankUsage{1, ProcessUsage{30.25, 18}},
+                                           RankUsage{3, ProcessUsage{4.0, 17}}}));
+  EXPECT_EQ(usage_since(now, {}), now);
+  // A report older than the start (never in practice) counts as none, not as negative time.
+  EXPECT_EQ(usage_since(start, now)[0].usage.cpu_seconds, 0.0);
+}
+
 TEST(Records, RunSummaryOfAStageOneState) {
   RunConfig c;
   c.seed = 9;
