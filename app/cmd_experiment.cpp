@@ -40,24 +40,63 @@ namespace fs = std::filesystem;
 // s.
 constexpr double kMeasuredSecondsPerEvaluation = 0.106;
 
+// What the folder already holds of one arm: its finished runs, their evaluations, and the caps
+// of the runs still to finish.
+struct ArmProgress {
+  int finished = 0;
+  double used_evaluations = 0;  // of the finished runs
+  double left_evaluations = 0;  // the other runs at their caps
+};
+
+// An unreadable summary.json is an error naming the file and key, as when the runs are run.
+ArmProgress arm_progress(const std::vector<ExperimentTask>& tasks, const std::string& arm) {
+  ArmProgress p;
+  for (const ExperimentTask& t : tasks) {
+    if (t.arm != arm) continue;
+    const std::optional<RunSummary> s = read_summary(t.dir);
+    if (s && s->status == RunStatus::Finished) {
+      ++p.finished;
+      p.used_evaluations += static_cast<double>(s->evaluations);
+    } else {
+      p.left_evaluations += static_cast<double>(t.config.gp.population_size) *
+                            static_cast<double>(run_generation_cap(t.config));
+    }
+  }
+  return p;
+}
+
 // Upper bounds of a design's cost: every run goes to its generation caps (a run that reaches
-// the target stops early), at `seconds` of worker CPU per evaluation.
+// the target stops early), at `seconds` of worker CPU per evaluation; beside them what the
+// experiment folder already holds (finished runs and their evaluations) and the most that is left.
 void print_estimate(const ExperimentDesign& e, double seconds) {
-  std::printf("%-16s %5s %12s %14s\n", "arm", "runs", "evaluations", "core-hours");
-  double total_evaluations = 0;
-  int total_runs = 0;
+  std::printf("%-16s %5s %12s %14s %9s %12s %14s\n", "arm", "runs", "evaluations", "core-hours",
+              "finished", "used evals", "left c-hours");
+  const auto core_hours = [&](double evaluations) { return evaluations * seconds / 3600.0; };
+  double total_evaluations = 0, used = 0, left = 0;
+  int total_runs = 0, finished = 0;
   for (const ArmCost& c : design_costs(e)) {
+    const ArmProgress p =
+        arm_progress(c.arm == kSharedStage1Folder ? e.stage1_runs : e.tasks, c.arm);
     total_evaluations += c.evaluations;
     total_runs += c.runs;
-    std::printf("%-16s %5d %12.0f %14.2f\n", c.arm.c_str(), c.runs, c.evaluations,
-                c.evaluations * seconds / 3600.0);
+    finished += p.finished;
+    used += p.used_evaluations;
+    left += p.left_evaluations;
+    std::printf("%-16s %5d %12.0f %14.2f %9d %12.0f %14.2f\n", c.arm.c_str(), c.runs, c.evaluations,
+                core_hours(c.evaluations), p.finished, p.used_evaluations,
+                core_hours(p.left_evaluations));
   }
-  std::printf("%-16s %5d %12.0f %14.2f\n", "total", total_runs, total_evaluations,
-              total_evaluations * seconds / 3600.0);
+  std::printf("%-16s %5d %12.0f %14.2f %9d %12.0f %14.2f\n", "total", total_runs, total_evaluations,
+              core_hours(total_evaluations), finished, used, core_hours(left));
   std::printf(
       "at most: every run to its generation caps, %.3f s of worker CPU per evaluation; "
       "allocated core-hours add the master's rank and idle cores\n",
       seconds);
+  if (finished > 0)
+    std::printf(
+        "done: %d of %d runs finished, %.0f evaluations (%.2f core-hours at that rate); left: "
+        "at most %.2f core-hours (the unfinished runs at their caps)\n",
+        finished, total_runs, used, core_hours(used), core_hours(left));
 }
 
 // Whether an experiment folder may be run on by a build its build.txt does not list.

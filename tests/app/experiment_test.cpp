@@ -204,8 +204,31 @@ TEST(Experiment, EstimatePrintsEachArmsEvaluationsAndWritesNothing) {
   // 2 runs each; 36 s per evaluation = 0.01 h.
   EXPECT_THAT(r.output, ::testing::ContainsRegex("canonical +2 +80 +0.80"));
   EXPECT_THAT(r.output, ::testing::ContainsRegex("gt +2 +120 +1.20"));
-  EXPECT_THAT(r.output, ::testing::ContainsRegex("total +6 +320 +3.20"));
+  EXPECT_THAT(r.output, ::testing::ContainsRegex("total +6 +320 +3.20 +0 +0 +3.20"));
+  EXPECT_THAT(r.output, ::testing::Not(HasSubstr("done:")));
   EXPECT_FALSE(fs::exists(out));
+
+  // Beside the caps, what the folder holds: canonical run 0 finished (its evaluations counted,
+  // its cap no longer left).
+  const std::string ran = scratch_dir("experiment_estimate_ran") + "/exp";
+  ASSERT_EQ(run_command(snakebot_command("experiment --config " + kSmokeExperiment + " --out " +
+                                         ran + " --task 0"))
+                .exit_code,
+            0);
+  const CommandResult progress =
+      run_command(snakebot_command("experiment --config " + kSmokeExperiment + " --out " + ran +
+                                   " --estimate --seconds-per-evaluation 36"));
+  ASSERT_EQ(progress.exit_code, 0) << progress.output;
+  EXPECT_THAT(progress.output, ::testing::ContainsRegex("canonical +2 +80 +0.80 +1 +[0-9]+ +0.40"))
+      << progress.output;
+  EXPECT_THAT(progress.output, ::testing::ContainsRegex("total +6 +320 +3.20 +1 +[0-9]+ +2.80"));
+  EXPECT_THAT(progress.output, HasSubstr("done: 1 of 6 runs finished, "));
+  // A damaged summary is named, not taken for an unfinished run.
+  spit(ran + "/canonical/run-00/summary.json", "{\"status\": ");
+  const CommandResult damaged = run_command(snakebot_command(
+      "experiment --config " + kSmokeExperiment + " --out " + ran + " --estimate"));
+  EXPECT_EQ(damaged.exit_code, 2) << damaged.output;
+  EXPECT_THAT(damaged.output, HasSubstr("canonical/run-00/summary.json"));
   const CommandResult bad =
       run_command(snakebot_command("experiment --config " + kSmokeExperiment + " --out " + out +
                                    " --estimate --seconds-per-evaluation 0"));
