@@ -45,15 +45,38 @@ std::vector<std::pair<int, double>> indexed_values(const ArmRuns& a, PairMetric 
   return v;
 }
 
-// Whether both arms are in the design's shared_stage1: run i of each starts from stage-1 run i.
+// Whether the arm is in the design's shared_stage1: its run i starts from stage-1 run i.
+bool in_shared_stage1(const std::optional<DesignedRuns>& design, const std::string& arm) {
+  return design && std::find(design->shared_stage1.begin(), design->shared_stage1.end(), arm) !=
+                       design->shared_stage1.end();
+}
+
+// Whether both arms are in the design's shared_stage1.
 bool shares_stage1(const std::optional<DesignedRuns>& design, const std::string& a,
                    const std::string& b) {
-  if (!design) return false;
-  const auto in = [&](const std::string& arm) {
-    return std::find(design->shared_stage1.begin(), design->shared_stage1.end(), arm) !=
-           design->shared_stage1.end();
-  };
-  return in(a) && in(b);
+  return in_shared_stage1(design, a) && in_shared_stage1(design, b);
+}
+
+// The robust values of the shared stage-1 runs' seeds, with their run index.
+std::vector<std::pair<int, double>> seed_values(const ExperimentFolder& ex,
+                                                const std::vector<RunRobustValue>& robust) {
+  std::vector<std::pair<int, double>> v;
+  for (const RunFolder& r : ex.stage1) {
+    if (!r.finished()) continue;
+    for (const RunRobustValue& x : robust)
+      if (x.approach == kSharedStage1Folder && x.run == r.index) v.emplace_back(r.index, x.mean);
+  }
+  return v;
+}
+
+// Holm over the tests from `family_start` on: one metric's family of comparisons.
+void holm_over_family(std::vector<PairTest>& tests, std::size_t family_start) {
+  std::vector<double> p;
+  for (std::size_t k = family_start; k < tests.size(); ++k)
+    p.push_back(tests[k].p_value);
+  const std::vector<double> adjusted = holm_adjust(p);
+  for (std::size_t k = family_start; k < tests.size(); ++k)
+    tests[k].p_holm = adjusted[k - family_start];
 }
 
 // The test of one pair on one metric, or nothing if a side has no value (paired: no common run).
@@ -101,7 +124,15 @@ std::optional<PairTest> pair_test(PairMetric metric, const std::string& a_name,
 }  // namespace
 
 std::string_view metric_name(PairMetric m) {
-  return m == PairMetric::Robust ? "robust" : "best_of_run";
+  switch (m) {
+    case PairMetric::BestOfRun:
+      return "best_of_run";
+    case PairMetric::Robust:
+      return "robust";
+    case PairMetric::RobustAgainstSeed:
+      return "robust_vs_seed";
+  }
+  return "best_of_run";
 }
 
 std::string_view test_name(PairTestKind k) {
@@ -228,14 +259,19 @@ std::vector<PairTest> pairwise_tests(const ExperimentFolder& ex,
                                indexed_values(b, metric, robust), kind))
           out.push_back(std::move(*t));
       }
-    // Holm over the metric's pairs: each metric is its own family of comparisons.
-    std::vector<double> p;
-    for (std::size_t k = family_start; k < out.size(); ++k)
-      p.push_back(out[k].p_value);
-    const std::vector<double> adjusted = holm_adjust(p);
-    for (std::size_t k = family_start; k < out.size(); ++k)
-      out[k].p_holm = adjusted[k - family_start];
+    holm_over_family(out, family_start);
   }
+  // Each paired arm against the seeds it started from, run r against stage-1 run r.
+  const std::vector<std::pair<int, double>> seeds = seed_values(ex, robust);
+  const std::size_t family_start = out.size();
+  for (const ArmRuns& a : ex.arms) {
+    if (seeds.empty() || !in_shared_stage1(design, a.name)) continue;
+    if (auto t = pair_test(PairMetric::RobustAgainstSeed, a.name,
+                           indexed_values(a, PairMetric::Robust, robust), kSharedStage1Folder,
+                           seeds, PairTestKind::WilcoxonSignedRank))
+      out.push_back(std::move(*t));
+  }
+  holm_over_family(out, family_start);
   return out;
 }
 

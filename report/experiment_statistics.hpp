@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/run/experiment_folder.hpp"
 #include "common/run/run_folder.hpp"
 #include "report/effect_size.hpp"
 #include "report/paired_stats.hpp"
@@ -56,8 +57,12 @@ struct ApproachStatistics {
 enum class PairMetric : std::uint8_t {
   BestOfRun,  // summary.json best_fitness (the paper's metric)
   Robust,     // the best genome's mean fitness over the K unseen trials
+  // The robust value of run r of an arm in shared_stage1 against that of shared stage-1 run r's
+  // seed (the first genome of its pool, sensorless, copied into the run's generation 0), on the
+  // same unseen trials: what the corridor stage added to the seed.
+  RobustAgainstSeed,
 };
-std::string_view metric_name(PairMetric m);  // "best_of_run", "robust"
+std::string_view metric_name(PairMetric m);  // "best_of_run", "robust", "robust_vs_seed"
 
 // The test a pair of approaches gets.
 enum class PairTestKind : std::uint8_t {
@@ -98,8 +103,11 @@ std::vector<ApproachStatistics> table2(const ExperimentFolder& ex, const ReportO
 // A test between every pair of approaches with values on both sides, on best-of-run fitness; then,
 // for the pairs with robust values on both sides, on the robust value. Two arms both in the
 // design's shared_stage1 are paired: Wilcoxon signed-rank over the runs (matched by index) that
-// have the value in both; any other pair: Mann–Whitney U over each arm's finished runs. Each test
-// has its p Holm-adjusted within its metric, A12 and the Hodges–Lehmann shift at kShiftConfidence.
+// have the value in both; any other pair: Mann–Whitney U over each arm's finished runs. Then, for
+// each arm in shared_stage1, its robust values against those of the shared stage-1 runs' seeds
+// (`robust` entries of approach kSharedStage1Folder), paired by run: RobustAgainstSeed,
+// b = "stage1". Each test has its p Holm-adjusted within its metric, A12 and the Hodges–Lehmann
+// shift at kShiftConfidence.
 std::vector<PairTest> pairwise_tests(const ExperimentFolder& ex,
                                      const std::vector<RunRobustValue>& robust = {},
                                      const std::optional<DesignedRuns>& design = std::nullopt);

@@ -210,6 +210,21 @@ std::string table2_markdown(const std::vector<ApproachStatistics>& rows, const R
   return s;
 }
 
+// The line above a metric's table of tests.
+std::string metric_heading(PairMetric m) {
+  switch (m) {
+    case PairMetric::BestOfRun:
+      return "On best-of-run fitness (the paper's metric):\n\n";
+    case PairMetric::Robust:
+      return "On the robust value (each run's mean over its K unseen trials):\n\n";
+    case PairMetric::RobustAgainstSeed:
+      return "On the robust value against the seed (run r of an arm sharing stage 1 against the "
+             "first genome of stage-1 run r's pool, a sensorless seed its generation 0 holds as "
+             "it is, on the same unseen trials: what the corridor stage added):\n\n";
+  }
+  return "";
+}
+
 std::string pairwise_markdown(const std::vector<PairTest>& tests) {
   if (tests.empty()) return "No pair of approaches with finished runs.\n";
   std::string s;
@@ -217,10 +232,7 @@ std::string pairwise_markdown(const std::vector<PairTest>& tests) {
     const PairTest& t = tests[i];
     // One table per metric, best-of-run first.
     if (i == 0 || tests[i - 1].metric != t.metric) {
-      s += std::string(i == 0 ? "" : "\n") +
-           (t.metric == PairMetric::Robust
-                ? "On the robust value (each run's mean over its K unseen trials):\n\n"
-                : "On best-of-run fitness (the paper's metric):\n\n");
+      s += std::string(i == 0 ? "" : "\n") + metric_heading(t.metric);
       s += "| A | B | test | n A | n B | statistic | z | p (two-sided) | p (Holm) | A12 | "
            "shift A − B [" +
            fmt("%g", 100.0 * kShiftConfidence) +
@@ -297,7 +309,11 @@ std::string pairwise_section(const std::vector<PairTest>& tests) {
       "corridor stage from the same stage-1 run i, so their runs are paired and compared run by "
       "run with the Wilcoxon signed-rank test on the differences a − b of the runs finished in "
       "both (n A = n B = the pairs); any other pair with the Mann–Whitney U test on the two "
-      "samples of finished runs. **p (Holm)**: p adjusted by Holm's step-down method over the "
+      "samples of finished runs. **Against the seed** (when the report re-ran the shared "
+      "stage-1 runs' seeds, the row stage1 of the robustness table): each arm in "
+      "`shared_stage1` against the seeds, run r against stage-1 run r, signed-rank; a shift "
+      "near 0 says the corridor stage left the sensorless seed's robust value where it was. "
+      "**p (Holm)**: p adjusted by Holm's step-down method over the "
       "pairs of the same table (each metric is one family), so calling the pairs with p (Holm) ≤ "
       "0.05 different keeps the family-wise error at 5%. **A12** (Vargha–Delaney): the probability "
       "that a run of A beats a run of B, ties counted ½ (0.5: neither tends to be higher; for "

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "common/base/errors.hpp"
+#include "common/genome/genome_xml.hpp"
+#include "common/run/experiment_folder.hpp"
 #include "common/run/run_folder.hpp"
 #include "report/robustness.hpp"
 #include "report/run_trials.hpp"
@@ -58,6 +60,26 @@ UsableGenomes read_usable_genomes(const ExperimentFolder& ex, ReportExtras& extr
     }
   }
   return usable;
+}
+
+// The seed of every finished shared stage-1 run, the first genome of its pool.xml (the pool's best
+// in the fresh plain trial that ranked it, copied as it is into generation 0 of both paired arms'
+// run of the same number), as approach kSharedStage1Folder, into `usable` for the robustness
+// re-runs only. (Its best.xml, the best-of-run, is not always in the pool.)
+void add_shared_seeds(const ExperimentFolder& ex, UsableGenomes& usable, ReportExtras& extras) {
+  for (const RunFolder& r : ex.stage1) {
+    if (!r.finished()) continue;
+    try {
+      const std::vector<Genome> pool =
+          read_genomes_file((r.dir / kPoolFile).string(), best_genome_rules());
+      if (pool.empty()) throw InputError((r.dir / kPoolFile).string() + ": no genome in the pool");
+      BestOfRun seed{kSharedStage1Folder, r.index, pool.front()};
+      usable.defs.emplace(std::pair(seed.approach, seed.run), run_sim_def(r));
+      usable.genomes.push_back(std::move(seed));
+    } catch (const InputError& e) {
+      extras.simulation_problems.push_back(e.what());
+    }
+  }
 }
 
 std::string figure6_note(Figure6Map map) {
@@ -224,13 +246,23 @@ void add_robustness(const UsableGenomes& usable, const std::vector<UnseenTrial>&
   const auto fitness =
       rerun_on_unseen_trials(usable.genomes, defs, trials, evaluator, options.feedback);
   extras.robustness = robustness_table(usable.genomes, trials, fitness, options.success_threshold);
-  char note[512];
+  const auto seeds =
+      std::count_if(usable.genomes.begin(), usable.genomes.end(),
+                    [](const BestOfRun& g) { return g.approach == kSharedStage1Folder; });
+  const std::string seeds_text =
+      seeds == 0 ? std::string()
+                 : ", and the seed of every finished shared stage-1 run (" + std::to_string(seeds) +
+                       ", row stage1: the first genome of its pool.xml, sensorless, evolved on "
+                       "the plain, which both paired arms' run of the same number copy into "
+                       "their generation 0)";
+  char note[768];
   std::snprintf(note, sizeof note,
-                "Every finished run's best genome (%zu) re-evaluated on %d unseen corridor maps "
+                "Every finished run's best genome (%zu)%s re-evaluated on %d unseen corridor maps "
                 "(rough terrain; map and trial seeds derived from report seed %" PRIu64
                 ", stage 3, which no evolution uses), one trial each, with its run's simulation "
                 "settings.",
-                usable.genomes.size(), options.robustness_trials, options.report_seed);
+                usable.genomes.size() - static_cast<std::size_t>(seeds), seeds_text.c_str(),
+                options.robustness_trials, options.report_seed);
   extras.robustness_note = std::string(note) + " " + rearranged_note(trials);
   extras.robustness_fitness = fitness;
   extras.robustness_genomes = usable.genomes;
@@ -260,8 +292,12 @@ ReportExtras simulate_report_extras(const ExperimentFolder& ex, const fs::path& 
   const std::vector<UnseenTrial> trials =
       unseen_trials(options.report_seed, std::max(1, options.robustness_trials), rearranged);
   add_best_runs(ex, usable, trials[0], out_dir, options, rendering, evaluator, extras);
-  if (options.robustness_trials > 0 && !usable.genomes.empty())
-    add_robustness(usable, trials, options, evaluator, extras);
+  if (options.robustness_trials > 0 && !usable.genomes.empty()) {
+    // The seeds are re-run beside the arms' bests, on the same trials, for the comparison.
+    UsableGenomes rerun = usable;
+    add_shared_seeds(ex, rerun, extras);
+    add_robustness(rerun, trials, options, evaluator, extras);
+  }
   return extras;
 }
 

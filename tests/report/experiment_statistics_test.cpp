@@ -188,6 +188,66 @@ TEST_F(ExperimentStatisticsTest, ArmsSharingStageOneArePairedAndHolmAdjustsEachM
   EXPECT_EQ(pairwise_tests(ex, robust)[2].n_b, 3) << "gt's three finished runs";
 }
 
+// Each arm in shared_stage1 is compared with the seeds it started from (the shared stage-1 runs'
+// pools' first genomes, approach "stage1" among the robust values), run r against stage-1 run r: a
+// family of its own after the two metrics. canonical, outside shared_stage1, gets no such test.
+TEST_F(ExperimentStatisticsTest, PairedArmsAreComparedWithTheirSeedsOnTheRobustValue) {
+  testing::write_linear_run(dir_, "seeding", 0, 80, 4, 3);
+  testing::write_linear_run(dir_, "seeding", 1, 104, 4, 3);
+  testing::write_linear_run(dir_, "seeding", 2, 122, 4, 3);
+  for (int r = 0; r < 4; ++r)
+    testing::write_shared_stage1_run(dir_, r, {60, 100},
+                                     r == 3 ? RunStatus::Running : RunStatus::Finished);
+  const DesignedRuns design{
+      "exp/experiment.toml", {"canonical", "seeding", "gt"}, 3, {"seeding", "gt"}};
+  const ExperimentFolder ex = against_design(read_experiment_folder(dir_), design);
+  ASSERT_EQ(ex.stage1.size(), 4u);
+  // gt 40, 50, 60; seeding 45, 52, 1; the seeds 41, 44, 30 (and 99 for unfinished run 3, left
+  // out).
+  std::vector<RunRobustValue> robust = testing::fixture_robust_values();
+  for (const RunRobustValue& v : std::vector<RunRobustValue>{{"seeding", 0, 10, 45.0},
+                                                             {"seeding", 1, 10, 52.0},
+                                                             {"seeding", 2, 10, 1.0},
+                                                             {kSharedStage1Folder, 0, 10, 41.0},
+                                                             {kSharedStage1Folder, 1, 10, 44.0},
+                                                             {kSharedStage1Folder, 2, 10, 30.0},
+                                                             {kSharedStage1Folder, 3, 10, 99.0}})
+    robust.push_back(v);
+  const std::vector<PairTest> tests = pairwise_tests(ex, robust, design);
+  ASSERT_EQ(tests.size(), 8u) << "3 on best-of-run, 3 on the robust value, 2 against the seeds";
+  EXPECT_EQ(tests[5].metric, PairMetric::Robust);
+  const PairTest& s = tests[6];
+  const PairTest& g = tests[7];
+  EXPECT_EQ(s.metric, PairMetric::RobustAgainstSeed);
+  EXPECT_EQ(metric_name(s.metric), "robust_vs_seed");
+  EXPECT_EQ(s.a, "seeding");
+  EXPECT_EQ(s.b, "stage1");
+  EXPECT_EQ(s.test, PairTestKind::WilcoxonSignedRank);
+  EXPECT_EQ(s.n_a, 3) << "stage-1 run 3 is not finished";
+  // seeding − seed: 4, 8, −29: W+ = 1 + 2 = 3 of 6, exact p = 2 · P(W+ ≤ 3) = 2 · 5/8, capped 1.
+  ASSERT_TRUE(s.wilcoxon.has_value());
+  EXPECT_DOUBLE_EQ(s.wilcoxon->w_plus, 3.0);
+  EXPECT_DOUBLE_EQ(s.p_value, 1.0);
+  // gt − seed: −1, 6, 30: W+ = 2 + 3 = 5, p = 2 · P(W+ ≥ 5) = 2 · 2/8; the Walsh averages −1,
+  // 2.5, 14.5, 6, 18, 30 have the median 10.25.
+  EXPECT_EQ(g.a, "gt");
+  EXPECT_DOUBLE_EQ(g.wilcoxon->w_plus, 5.0);
+  EXPECT_NEAR(g.p_value, 0.5, 1e-15);
+  EXPECT_DOUBLE_EQ(g.shift.estimate, 10.25);
+  // Holm over these two only: 0.5 · 2 = 1, then 1.
+  EXPECT_DOUBLE_EQ(g.p_holm, 1.0);
+  EXPECT_DOUBLE_EQ(s.p_holm, 1.0);
+  const std::string md = pairwise_markdown(tests);
+  EXPECT_NE(md.find("On the robust value against the seed"), std::string::npos) << md;
+  EXPECT_NE(md.find("| gt | stage1 | signed-rank"), std::string::npos) << md;
+
+  // Without seeds among the robust values, or without the design, there is no such family.
+  EXPECT_EQ(pairwise_tests(ex, testing::fixture_robust_values(), design).size(), 4u)
+      << "3 on best-of-run, canonical against gt on the robust value";
+  for (const PairTest& t : pairwise_tests(ex, robust))
+    EXPECT_NE(t.metric, PairMetric::RobustAgainstSeed);
+}
+
 TEST(SuccessGeneration, CountsStageOneGenerations) {
   RunFolder r;
   r.rows = {testing::stats_row(Stage::Locomotion, 0, 150),

@@ -4,6 +4,7 @@
 // threshold, where rough terrain switched on, a visible point for a stage of one generation, a
 // legend of what is drawn, PNG and PDF (or SVG).
 #include "report/figure5.hpp"
+#include "support/experiment_fixture.hpp"
 #include "support/files.hpp"
 #include "support/run_folder_fixture.hpp"
 #include "support/scratch_dir.hpp"
@@ -195,17 +196,9 @@ TEST_F(Figure5Test, ManyRunsAreDrawnFainter) {
 // colour of their own; an arm with a stage 1 of its own keeps its series beside them.
 TEST_F(Figure5Test, ASharedStage1IsDrawnOnce) {
   fs::remove_all(dir_);
-  for (int i = 0; i < 3; ++i) {
-    std::vector<StatsRow> rows;
-    for (int g = 0; g < 4; ++g)
-      rows.push_back(
-          testing::stats_row(Stage::Locomotion, static_cast<std::uint32_t>(g), 30.0 + g + i));
-    RunSummary s =
-        testing::corridor_summary(33 + i, 3, i == 2 ? RunStatus::Stopped : RunStatus::Finished);
-    s.stage = Stage::Locomotion;
-    testing::write_run_folder(dir_ / kSharedStage1Folder / run_folder_name(i), s, rows,
-                              {"run.approach=\"seeding\"", "run.stages=\"stage1\""});
-  }
+  for (int i = 0; i < 3; ++i)
+    testing::write_shared_stage1_run(dir_, i, {30.0 + i, 31.0 + i, 32.0 + i, 33.0 + i},
+                                     i == 2 ? RunStatus::Stopped : RunStatus::Finished);
   for (const char* arm : {"seeding", "gt"})
     for (int i = 0; i < 2; ++i)
       write_run(dir_, arm, i, {40, 50}, 0, -1);

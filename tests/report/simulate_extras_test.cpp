@@ -1,6 +1,7 @@
 // What the simulation adds to a report, on real genomes: best.xml reading, Figure 6 over the
 // corridor map, robustness on unseen maps, and the Eq. 1 check in report.md.
 #include "report/simulate_extras.hpp"
+#include "support/experiment_fixture.hpp"
 #include "support/files.hpp"
 #include "support/run_folder_fixture.hpp"
 #include "support/scratch_dir.hpp"
@@ -225,6 +226,65 @@ TEST_F(SimulationReportTest, ReplayPagesCanBeLeftOut) {
   o.rendering = Rendering::ScriptsOnly;
   EXPECT_NE(slurp(write_report(ex, out, o, extras).markdown)
                 .find("Not in this report (`--no-replay` was given"),
+            std::string::npos);
+}
+
+// The shared stage-1 runs' seeds (their pools' first genomes) are re-run on the
+// same unseen trials as the arms' bests (row stage1), and each paired arm is tested against them;
+// they stay out of the Eq. 1 check, Figure 6 and the replay pages.
+TEST_F(SimulationReportTest, SharedStageOneSeedsAreReRunBesideTheArms) {
+  testing::write_shared_stage1_run(dir_, 0, {50, 80});
+  testing::write_shared_stage1_run(dir_, 1, {50, 80});  // no pool.xml: a problem, left out
+  // Run 0's pool: the sidewinder first, then the example genome.
+  const std::string genomes = std::string(SNAKEBOT_SOURCE_DIR) + "/configs/genomes/";
+  write_genomes_file(
+      (dir_ / kSharedStage1Folder / "run-00" / kPoolFile).string(),
+      {read_genome_file(genomes + "sidewinder.xml"), read_genome_file(genomes + "example.xml")});
+  const ExperimentFolder ex = read_experiment_folder(dir_);
+  SimulationOptions sim;
+  sim.robustness_trials = 2;
+  sim.report_seed = 11;
+  sim.figure6 = false;
+  sim.replays = ReplayPages::Skip;
+  const fs::path out = dir_ / "report";
+  const ReportExtras extras = simulate_report_extras(ex, out, sim, Rendering::ScriptsOnly);
+
+  ASSERT_TRUE(extras.robustness.has_value());
+  ASSERT_EQ(extras.robustness->size(), 3u);
+  EXPECT_EQ((*extras.robustness)[2].approach, "stage1");
+  EXPECT_EQ((*extras.robustness)[2].genomes, 1);
+  ASSERT_EQ(extras.robustness_genomes.size(), 4u);
+  const BestOfRun& seed = extras.robustness_genomes.back();
+  EXPECT_EQ(seed.approach, "stage1");
+  EXPECT_EQ(seed.run, 0);
+  EXPECT_EQ(seed.genome, read_genome_file(genomes + "sidewinder.xml")) << "the pool's first";
+  // The seed on the same unseen trial as the arms, with its run's settings (the defaults here).
+  const auto trials = unseen_trials(11, 2, 1);
+  snakebot::TrialRunner runner(default_sim_def());
+  EXPECT_EQ(runner.run(seed.genome, unseen_corridor_trial(trials[0])).fitness,
+            extras.robustness_fitness.back()[0]);
+  EXPECT_EQ(extras.best_genomes.size(), 3u) << "the seeds are not in the Eq. 1 check";
+  EXPECT_NE(extras.robustness_note.find(
+                "Every finished run's best genome (3), and the seed of every finished shared "
+                "stage-1 run (1, row stage1: the first genome of its pool.xml"),
+            std::string::npos)
+      << extras.robustness_note;
+  const auto problem = std::find_if(
+      extras.simulation_problems.begin(), extras.simulation_problems.end(),
+      [](const std::string& p) { return p.find("stage1/run-01/pool.xml") != std::string::npos; });
+  EXPECT_NE(problem, extras.simulation_problems.end());
+
+  ReportOptions o;
+  o.rendering = Rendering::ScriptsOnly;
+  o.design = DesignedRuns{"exp.toml", {"canonical", "gt"}, 2, {"gt"}};
+  write_report(ex, out, o, extras);
+  const std::string md = slurp(out / "report.md");
+  EXPECT_NE(md.find("| stage1 | 1 | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("On the robust value against the seed"), std::string::npos) << md;
+  EXPECT_NE(md.find("| gt | stage1 | signed-rank"), std::string::npos) << md;
+  EXPECT_NE(slurp(out / "pairwise_tests.csv").find("\nrobust_vs_seed,gt,stage1,"),
+            std::string::npos);
+  EXPECT_NE(slurp(out / "robustness_trials.csv").find("\nstage1,00,0,as evolved,"),
             std::string::npos);
 }
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "common/run/experiment_folder.hpp"
 #include "common/run/run_folder.hpp"
 #include "report/robustness.hpp"
 #include "support/run_folder_fixture.hpp"
@@ -44,6 +45,21 @@ inline void write_linear_run(const std::filesystem::path& exp, const std::string
   s.reached_target = final_best >= 120;
   write_run_folder(run_folder_path(exp, approach, index), s, rows,
                    {"run.approach=\"" + approach + "\"", "gp.population_size=20"});
+}
+
+// Shared stage-1 run `index` of experiment `exp` (DIR/stage1/run-NN, as `snakebot experiment`
+// writes it: approach seeding, stages "stage1") with sensorless bests `bests`, one a generation.
+inline void write_shared_stage1_run(const std::filesystem::path& exp, int index,
+                                    const std::vector<double>& bests,
+                                    RunStatus status = RunStatus::Finished) {
+  std::vector<StatsRow> rows;
+  for (std::size_t g = 0; g < bests.size(); ++g)
+    rows.push_back(stats_row(Stage::Locomotion, static_cast<std::uint32_t>(g), bests[g]));
+  RunSummary s =
+      corridor_summary(bests.back(), static_cast<std::uint32_t>(bests.size() - 1), status);
+  s.stage = Stage::Locomotion;
+  write_run_folder(run_folder_path(exp, kSharedStage1Folder, index), s, rows,
+                   {"run.approach=\"seeding\"", "run.stages=\"stage1\""});
 }
 
 // The experiment folder in a fresh temporary folder `dir_`, removed after the test.
