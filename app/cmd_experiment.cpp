@@ -44,8 +44,14 @@ constexpr double kMeasuredSecondsPerEvaluation = 0.106;
 // of the runs still to finish.
 struct ArmProgress {
   int finished = 0;
+  int unfinished = 0;           // not started, running or stopped
   double used_evaluations = 0;  // of the finished runs
   double left_evaluations = 0;  // the other runs at their caps
+  // The other runs at the finished runs' mean (a run that reaches the target stops early; its
+  // own evaluations so far not subtracted); at their caps while none is finished.
+  double likely_left_evaluations() const {
+    return finished > 0 ? unfinished * used_evaluations / finished : left_evaluations;
+  }
 };
 
 // An unreadable summary.json is an error naming the file and key, as when the runs are run.
@@ -58,6 +64,7 @@ ArmProgress arm_progress(const std::vector<ExperimentTask>& tasks, const std::st
       ++p.finished;
       p.used_evaluations += static_cast<double>(s->evaluations);
     } else {
+      ++p.unfinished;
       p.left_evaluations += static_cast<double>(t.config.gp.population_size) *
                             static_cast<double>(run_generation_cap(t.config));
     }
@@ -67,12 +74,13 @@ ArmProgress arm_progress(const std::vector<ExperimentTask>& tasks, const std::st
 
 // Upper bounds of a design's cost: every run goes to its generation caps (a run that reaches
 // the target stops early), at `seconds` of worker CPU per evaluation; beside them what the
-// experiment folder already holds (finished runs and their evaluations) and the most that is left.
+// experiment folder already holds (finished runs and their evaluations), the most that is left
+// and what is likely left at the finished runs' pace.
 void print_estimate(const ExperimentDesign& e, double seconds) {
-  std::printf("%-16s %5s %12s %14s %9s %12s %14s\n", "arm", "runs", "evaluations", "core-hours",
-              "finished", "used evals", "left c-hours");
+  std::printf("%-16s %5s %12s %14s %9s %12s %14s %14s\n", "arm", "runs", "evaluations",
+              "core-hours", "finished", "used evals", "left c-hours", "likely c-hours");
   const auto core_hours = [&](double evaluations) { return evaluations * seconds / 3600.0; };
-  double total_evaluations = 0, used = 0, left = 0;
+  double total_evaluations = 0, used = 0, left = 0, likely = 0;
   int total_runs = 0, finished = 0;
   for (const ArmCost& c : design_costs(e)) {
     const ArmProgress p =
@@ -82,12 +90,14 @@ void print_estimate(const ExperimentDesign& e, double seconds) {
     finished += p.finished;
     used += p.used_evaluations;
     left += p.left_evaluations;
-    std::printf("%-16s %5d %12.0f %14.2f %9d %12.0f %14.2f\n", c.arm.c_str(), c.runs, c.evaluations,
-                core_hours(c.evaluations), p.finished, p.used_evaluations,
-                core_hours(p.left_evaluations));
+    likely += p.likely_left_evaluations();
+    std::printf("%-16s %5d %12.0f %14.2f %9d %12.0f %14.2f %14.2f\n", c.arm.c_str(), c.runs,
+                c.evaluations, core_hours(c.evaluations), p.finished, p.used_evaluations,
+                core_hours(p.left_evaluations), core_hours(p.likely_left_evaluations()));
   }
-  std::printf("%-16s %5d %12.0f %14.2f %9d %12.0f %14.2f\n", "total", total_runs, total_evaluations,
-              core_hours(total_evaluations), finished, used, core_hours(left));
+  std::printf("%-16s %5d %12.0f %14.2f %9d %12.0f %14.2f %14.2f\n", "total", total_runs,
+              total_evaluations, core_hours(total_evaluations), finished, used, core_hours(left),
+              core_hours(likely));
   std::printf(
       "at most: every run to its generation caps, %.3f s of worker CPU per evaluation; "
       "allocated core-hours add the master's rank and idle cores\n",
@@ -95,8 +105,9 @@ void print_estimate(const ExperimentDesign& e, double seconds) {
   if (finished > 0)
     std::printf(
         "done: %d of %d runs finished, %.0f evaluations (%.2f core-hours at that rate); left: "
-        "at most %.2f core-hours (the unfinished runs at their caps)\n",
-        finished, total_runs, used, core_hours(used), core_hours(left));
+        "at most %.2f core-hours (the unfinished runs at their caps), likely %.2f (each arm's "
+        "unfinished runs at its finished runs' mean evaluations)\n",
+        finished, total_runs, used, core_hours(used), core_hours(left), core_hours(likely));
 }
 
 // Whether an experiment folder may be run on by a build its build.txt does not list.

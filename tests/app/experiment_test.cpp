@@ -204,7 +204,8 @@ TEST(Experiment, EstimatePrintsEachArmsEvaluationsAndWritesNothing) {
   // 2 runs each; 36 s per evaluation = 0.01 h.
   EXPECT_THAT(r.output, ::testing::ContainsRegex("canonical +2 +80 +0.80"));
   EXPECT_THAT(r.output, ::testing::ContainsRegex("gt +2 +120 +1.20"));
-  EXPECT_THAT(r.output, ::testing::ContainsRegex("total +6 +320 +3.20 +0 +0 +3.20"));
+  EXPECT_THAT(r.output, ::testing::ContainsRegex("total +6 +320 +3.20 +0 +0 +3.20 +3.20"))
+      << "with no run finished, what is likely left is the caps";
   EXPECT_THAT(r.output, ::testing::Not(HasSubstr("done:")));
   EXPECT_FALSE(fs::exists(out));
 
@@ -223,6 +224,23 @@ TEST(Experiment, EstimatePrintsEachArmsEvaluationsAndWritesNothing) {
       << progress.output;
   EXPECT_THAT(progress.output, ::testing::ContainsRegex("total +6 +320 +3.20 +1 +[0-9]+ +2.80"));
   EXPECT_THAT(progress.output, HasSubstr("done: 1 of 6 runs finished, "));
+  // Likely left: canonical's other run at run 0's evaluations (36 s each: 0.01 h), the other
+  // arms, with none finished, at their caps.
+  const std::size_t row = progress.output.find("\ncanonical ");
+  ASSERT_NE(row, std::string::npos) << progress.output;
+  std::istringstream canonical(progress.output.substr(row + 1));
+  std::string arm;
+  double runs = 0, caps = 0, caps_hours = 0, finished = 0, used = 0, left = 0, likely = 0;
+  canonical >> arm >> runs >> caps >> caps_hours >> finished >> used >> left >> likely;
+  EXPECT_GT(used, 0);
+  EXPECT_NEAR(likely, used * 0.01, 0.005) << progress.output;
+  const std::size_t total = progress.output.find("\ntotal ");
+  ASSERT_NE(total, std::string::npos);
+  std::istringstream totals(progress.output.substr(total + 1));
+  double total_likely = 0;
+  totals >> arm >> runs >> caps >> caps_hours >> finished >> used >> left >> total_likely;
+  EXPECT_NEAR(total_likely, likely + 2.40, 0.006) << "seeding, gt and stage 1 at their caps";
+  EXPECT_THAT(progress.output, HasSubstr(", likely "));
   // A damaged summary is named, not taken for an unfinished run.
   spit(ran + "/canonical/run-00/summary.json", "{\"status\": ");
   const CommandResult damaged = run_command(snakebot_command(
