@@ -19,6 +19,7 @@
 #include "common/run/experiment_folder.hpp"
 #include "common/run/run_folder.hpp"
 #include "master/experiment.hpp"
+#include "report/paper_question.hpp"
 #include "report/report.hpp"
 #include "report/run_report.hpp"
 #include "report/run_trials.hpp"
@@ -48,6 +49,7 @@ struct ReportArgs {
   bool progress = false;  // the progress line even when stderr is not a terminal
   std::string figure6_map = "evolution";
   std::string figure5_x = "generations";
+  std::string ordering = "gt,seeding,canonical";  // --ordering: arm names, highest first
 };
 
 // The simulation settings the workers serve: those of the first finished run whose config.toml
@@ -101,7 +103,9 @@ std::optional<report::DesignedRuns> read_design(const std::string& dir) {
 int run_report(const ReportArgs& args, const MpiEnvironment& mpi) {
   ExperimentFolder ex;
   std::optional<report::DesignedRuns> design;
+  std::vector<std::string> ordering;
   try {
+    ordering = report::parse_ordering(args.ordering);
     if (is_run_folder(args.dir) && !is_experiment_folder(args.dir))
       throw InputError(args.dir +
                        " is a run folder, not an experiment folder: for the picture of one run "
@@ -132,6 +136,7 @@ int run_report(const ReportArgs& args, const MpiEnvironment& mpi) {
         options.design = design;
         options.figure5_x = args.figure5_x == "evaluations" ? report::Figure5X::Evaluations
                                                             : report::Figure5X::Generations;
+        options.ordering = ordering;
         const fs::path out = args.out.empty() ? fs::path(args.dir) / "report" : fs::path(args.out);
         report::SimulationOptions sim;
         sim.robustness_trials = args.robustness;
@@ -254,13 +259,18 @@ void add_report_command(CLI::App& app, CommandRun& run, MpiSession& mpi) {
                   "evaluations (both stages, so the two-stage arms pay for their stage 1)")
       ->transform(CLI::IsMember({"generations", "evaluations"}, CLI::ignore_case))
       ->capture_default_str();
+  cmd->add_option("--ordering", args->ordering,
+                  "The ordering the section \"The paper's question\" reads off the pairwise tests: "
+                  "arm names, highest first, comma-separated")
+      ->capture_default_str();
   cmd->callback([&run, &mpi, args, cmd] {
     if (args->dir.empty() && args->run_dir.empty())
       throw CLI::ValidationError("report", "needs an experiment folder DIR or --run RUN_DIR");
     // The options of an experiment's report only.
     if (!args->run_dir.empty())
-      for (const char* name : {"--population", "--z", "--robustness", "--rearranged",
-                               "--report-seed", "--no-figure6", "--figure6-map", "--figure5-x"})
+      for (const char* name :
+           {"--population", "--z", "--robustness", "--rearranged", "--report-seed", "--no-figure6",
+            "--figure6-map", "--figure5-x", "--ordering"})
         if (cmd->count(name) > 0)
           throw CLI::ValidationError(name, std::string("applies to an experiment's report (DIR), "
                                                        "not to --run"));

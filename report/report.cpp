@@ -55,6 +55,7 @@ std::string report_page(const ExperimentFolder& ex, const ReportOptions& options
   md += partial_experiment_markdown(ex, options.design, missing);
   md += table2_section(stats, options, re_evaluated, extras.robustness_note);
   md += pairwise_section(tests);
+  md += paper_question_section(tests, options.ordering);
   md += figure5_section(figure5, options);
   md += best_genomes_section(ex, extras.best_genomes, options);
   md += figure6_section(extras);

@@ -5,6 +5,7 @@
 #include "report/best_genomes.hpp"
 #include "report/figure6.hpp"
 #include "report/gnuplot.hpp"
+#include "report/paper_question.hpp"
 
 namespace snakebot::report {
 
@@ -150,6 +151,26 @@ std::string paper_rows(const std::vector<ApproachStatistics>& rows) {
     return paper_cell(r, [](const PaperColumn& c) { return c.above; });
   });
   return s;
+}
+
+// "gt > seeding > canonical".
+std::string ordering_text(const std::vector<std::string>& ordering) {
+  std::string s;
+  for (std::size_t i = 0; i < ordering.size(); ++i)
+    s += (i ? " > " : "") + ordering[i];
+  return s;
+}
+
+std::string metric_label(PairMetric m) {
+  switch (m) {
+    case PairMetric::BestOfRun:
+      return "best-of-run";
+    case PairMetric::Robust:
+      return "robust value";
+    case PairMetric::RobustAgainstSeed:
+      return "robust value against the seed";
+  }
+  return "";
 }
 
 }  // namespace
@@ -339,6 +360,49 @@ std::string pairwise_section(const std::vector<PairTest>& tests) {
       "normal, with variance n (n + 1) (2n + 1) / 24 − Σ(t³ − t) / 48 and a continuity correction "
       "of ½; all differences zero: p = 1. The intervals take their rank from the same exact "
       "distributions, or their normal approximations in the same cases.\n\n";
+  return md;
+}
+
+std::string paper_question_section(const std::vector<PairTest>& tests,
+                                   const std::vector<std::string>& ordering) {
+  const std::string order = ordering_text(ordering);
+  std::string md = ordering == kPaperOrdering ? "## The paper's question: " + order + "?\n\n"
+                                              : "## The ordering " + order + "?\n\n";
+  const std::vector<OrderingReading> readings = read_ordering(tests, ordering);
+  if (readings.empty())
+    return md + "Not read: no metric has a test of every step (" + order +
+           ": arms of these names, each with finished runs; `snakebot report --ordering` names "
+           "others).\n\n";
+  const std::string alpha = fmt("%g", kOrderingAlpha);
+  md += "| metric | step | test | runs | shift [" + fmt("%g", 100.0 * kShiftConfidence) +
+        "% interval] (confidence) | A12 | p (Holm) | verdict |\n"
+        "|---|---|---|---:|---|---:|---:|---|\n";
+  for (const OrderingReading& r : readings)
+    for (const OrderingStep& s : r.steps) {
+      const bool paired = s.test->test == PairTestKind::WilcoxonSignedRank;
+      md += "| " + metric_label(r.metric) + " | " + s.higher + " > " + s.lower + " | " +
+            (paired ? "signed-rank" : "Mann–Whitney") + " | " +
+            (paired ? std::to_string(s.test->n_a) + " pairs"
+                    : std::to_string(s.test->n_a) + ", " + std::to_string(s.test->n_b)) +
+            " | " + shift_text(s.shift) + " | " + fmt("%.2f", s.a12) + " | " +
+            fmt("%.4g", s.test->p_holm) + " | " + std::string(verdict_name(s.verdict)) + " |\n";
+    }
+  md += "\n";
+  for (const OrderingReading& r : readings)
+    md += "- On the " + metric_label(r.metric) + ": **" + order + " " +
+          std::string(verdict_name(r.verdict)) + "**.\n";
+  md +=
+      "\nRead off the pairwise tests above by one fixed rule: a step A > B is "
+      "**higher** when its Holm-adjusted p is at most " +
+      alpha + " and its Hodges–Lehmann shift A − B is positive, **lower** when that p is at most " +
+      alpha +
+      " and the shift negative, and otherwise **no difference found**: its interval then bounds "
+      "the difference the data leave possible. The ordering **holds** on a metric when every step "
+      "is higher, is **contradicted** when a step is lower, and is **not shown** otherwise. The "
+      "shift and A12 are of the higher arm over the lower (the pairwise table may list the pair "
+      "the other way round). Best-of-run is capped at the exit's " +
+      fmt("%g", kExitFitness) +
+      ", so runs tie there; the robust value re-runs each best genome on unseen maps.\n\n";
   return md;
 }
 

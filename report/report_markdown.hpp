@@ -30,6 +30,11 @@ std::string table2_section(const std::vector<ApproachStatistics>& stats,
                            const std::string& robustness_note);
 // The pairwise tests, what each column is and how p and the intervals are computed.
 std::string pairwise_section(const std::vector<PairTest>& tests);
+// The ordering (highest arm first; the paper's GT > seeding > canonical by default) read off the
+// pairwise tests on best-of-run and the robust value (read_ordering()): a table of its steps with
+// their shifts, intervals and verdicts, the verdict per metric and the rule; or why it is not read.
+std::string paper_question_section(const std::vector<PairTest>& tests,
+                                   const std::vector<std::string>& ordering);
 // Figure 5 (or why it was not rendered) and what it shows.
 std::string figure5_section(const FigureResult& figure5, const ReportOptions& options);
 // The best genomes and the Eq. 1 check (best_genomes_markdown()).

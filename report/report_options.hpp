@@ -26,6 +26,10 @@ struct DesignedRuns {
 // stops once its best reaches it), the "runs at 120" of Table 2.
 inline constexpr double kExitFitness = 120.0;
 
+// The paper's hypothesis, highest arm first (the design's arm names): the ordering the report's
+// section "The paper's question" reads by default.
+inline const std::vector<std::string> kPaperOrdering = {"gt", "seeding", "canonical"};
+
 struct ReportOptions {
   double success_threshold = 100.0;  // fitness a run must exceed to count as successful
   double effort_z = 0.99;            // wanted probability of success for Koza's effort
@@ -33,6 +37,8 @@ struct ReportOptions {
   Rendering rendering = Rendering::Render;
   std::optional<DesignedRuns> design;          // none: count against the run folders found
   Figure5X figure5_x = Figure5X::Generations;  // Figure 5 against generations or evaluations
+  // The ordering the report reads off the pairwise tests, highest arm first (--ordering).
+  std::vector<std::string> ordering = kPaperOrdering;
 };
 
 }  // namespace snakebot::report

@@ -322,6 +322,48 @@ TEST(Report, CountsThePartialExperimentAgainstItsDesign) {
   EXPECT_EQ(slurp(out + "/report/report.md"), md);
 }
 
+// The section "The paper's question" reads the ordering off the pairwise tests: the paper's by
+// default, another with --ordering; arms the experiment lacks leave it unread; a malformed
+// --ordering is bad input that leaves the report written before it as it was.
+TEST(Report, ThePaperQuestionIsReadOffThePairwiseTests) {
+  const std::string base = scratch_dir("report_ordering");
+  const std::string out = base + "/exp";
+  run_smoke_experiment(out);
+  const std::string args = " --robustness 0 --no-figure6 --no-replay --no-render --out ";
+  const CommandResult r = run_command(snakebot_command("report " + out + args + base + "/r"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string md = slurp(base + "/r/report.md");
+  EXPECT_THAT(md, HasSubstr("## The paper's question: gt > seeding > canonical?\n"));
+  EXPECT_THAT(md, HasSubstr("| best-of-run | gt > seeding | Mann–Whitney | 2, 2 | "));
+  EXPECT_THAT(md, HasSubstr("| best-of-run | seeding > canonical | Mann–Whitney | 2, 2 | "));
+  EXPECT_THAT(md, ContainsRegex("- On the best-of-run: \\*\\*gt > seeding > canonical "
+                                "(holds|not shown|contradicted)\\*\\*\\."));
+  EXPECT_LT(md.find("## Pairwise tests"), md.find("## The paper's question"));
+
+  const CommandResult other =
+      run_command(snakebot_command("report " + out + args + base + "/o --ordering 'seeding > gt'"));
+  ASSERT_EQ(other.exit_code, 0) << other.output;
+  const std::string omd = slurp(base + "/o/report.md");
+  EXPECT_THAT(omd, HasSubstr("## The ordering seeding > gt?\n"));
+  EXPECT_THAT(omd, HasSubstr("| best-of-run | seeding > gt | Mann–Whitney | 2, 2 | "));
+  const CommandResult absent =
+      run_command(snakebot_command("report " + out + args + base + "/o --ordering gt-literal,gt"));
+  ASSERT_EQ(absent.exit_code, 0) << absent.output;
+  const std::string amd = slurp(base + "/o/report.md");
+  EXPECT_THAT(amd, HasSubstr("## The ordering gt-literal > gt?\n\nNot read: no metric has a "
+                             "test of every step"));
+
+  const CommandResult bad =
+      run_command(snakebot_command("report " + out + args + base + "/o --ordering gt,gt"));
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_THAT(bad.output, HasSubstr("--ordering \"gt,gt\": arm \"gt\" is named twice"));
+  EXPECT_EQ(slurp(base + "/o/report.md"), amd);
+  const CommandResult run =
+      run_command(snakebot_command("report --run " + out + "/gt/run-00 --ordering gt,seeding"));
+  EXPECT_EQ(run.exit_code, 2) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("--ordering: applies to an experiment's report"));
+}
+
 // --figure5-x evaluations draws Figure 5 against stats.csv's cumulative evaluations (the data's
 // first column and the x label), generations by default; another value is refused by name, and
 // it applies to an experiment's report only.

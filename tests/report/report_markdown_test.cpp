@@ -70,5 +70,49 @@ TEST(PairwiseMarkdown, PairedRowsAndIntervals) {
       << md;
 }
 
+// The paper's question as report.md shows it: a row per step with the shift of the higher arm
+// over the lower (here tested the other way round), the verdict per metric, or why it is unread.
+TEST(PaperQuestionMarkdown, StepsVerdictsAndTheRule) {
+  std::vector<PairTest> tests(2);
+  for (PairTest& t : tests) {
+    t.n_a = t.n_b = 30;
+    t.test = PairTestKind::WilcoxonSignedRank;
+    t.shift.interval = ShiftInterval{0, 0, 0.952, 140};
+  }
+  tests[0].a = "seeding";
+  tests[0].b = "gt";
+  tests[0].p_holm = 0.012;
+  tests[0].a12 = 0.3;
+  tests[0].shift.estimate = -7.5;
+  tests[0].shift.interval->lower = -12.25;
+  tests[0].shift.interval->upper = -2.0;
+  tests[1].a = "seeding";
+  tests[1].b = "canonical";
+  tests[1].test = PairTestKind::MannWhitney;
+  tests[1].n_b = 28;
+  tests[1].p_holm = 0.2;
+  tests[1].a12 = 0.58;
+  tests[1].shift.estimate = 3.0;
+  tests[1].shift.interval->lower = -4.0;
+  tests[1].shift.interval->upper = 9.0;
+  const std::string md = paper_question_section(tests, kPaperOrdering);
+  EXPECT_EQ(md.rfind("## The paper's question: gt > seeding > canonical?\n\n", 0), 0u) << md;
+  EXPECT_NE(md.find("| best-of-run | gt > seeding | signed-rank | 30 pairs | 7.5 [2.0, 12.2] "
+                    "(95.2%) | 0.70 | 0.012 | higher |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| best-of-run | seeding > canonical | Mann–Whitney | 30, 28 | 3.0 [-4.0, "
+                    "9.0] (95.2%) | 0.58 | 0.2 | no difference found |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("- On the best-of-run: **gt > seeding > canonical not shown**."),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("robust value |"), std::string::npos) << md;
+  const std::string unread = paper_question_section(tests, {"gt-literal", "gt"});
+  EXPECT_NE(unread.find("## The ordering gt-literal > gt?\n\nNot read:"), std::string::npos)
+      << unread;
+}
+
 }  // namespace
 }  // namespace snakebot::report
