@@ -8,14 +8,19 @@ namespace snakebot::report {
 
 namespace {
 
+// −x, but 0 for 0 (unary minus gives −0, which the report would print as "-0.0").
+double negated(double x) {
+  return 0.0 - x;
+}
+
 // The shift of b − a from that of a − b: the estimate and the interval negated, the interval's
 // ends swapped.
 ShiftEstimate reversed(const ShiftEstimate& s) {
   ShiftEstimate r = s;
-  r.estimate = -s.estimate;
+  r.estimate = negated(s.estimate);
   if (s.interval) {
-    r.interval->lower = -s.interval->upper;
-    r.interval->upper = -s.interval->lower;
+    r.interval->lower = negated(s.interval->upper);
+    r.interval->upper = negated(s.interval->lower);
   }
   return r;
 }

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -86,10 +87,15 @@ TEST(PaperQuestion, AMetricWithoutATestOfEveryStepIsNotRead) {
   EXPECT_EQ(r[0].metric, PairMetric::Robust);
   EXPECT_EQ(r[0].verdict, OrderingVerdict::Holds);
   EXPECT_TRUE(read_ordering(tests, {"gt-literal", "seeding", "canonical"}).empty());
-  // A zero shift is no difference, whatever p says.
+  // A zero shift is no difference, whatever p says; turned round it stays +0 (not −0, which
+  // prints as "-0.0").
   tests[0].shift.estimate = 0.0;
-  EXPECT_EQ(read_ordering(tests, {"gt", "seeding"})[0].steps[0].verdict,
-            StepVerdict::NoDifferenceFound);
+  tests[0].shift.interval = ShiftInterval{-3.0, 0.0, 0.951, 12};
+  const OrderingStep zero = read_ordering(tests, {"seeding", "gt"})[0].steps[0];
+  EXPECT_EQ(zero.verdict, StepVerdict::NoDifferenceFound);
+  EXPECT_FALSE(std::signbit(zero.shift.estimate));
+  EXPECT_FALSE(std::signbit(zero.shift.interval->lower));
+  EXPECT_DOUBLE_EQ(zero.shift.interval->upper, 3.0);
 }
 
 TEST(PaperQuestion, OrderingTextIsArmNamesHighestFirst) {
