@@ -49,7 +49,8 @@ struct ReportArgs {
   bool progress = false;  // the progress line even when stderr is not a terminal
   std::string figure6_map = "evolution";
   std::string figure5_x = "generations";
-  std::string ordering = "gt,seeding,canonical";  // --ordering: arm names, highest first
+  // --ordering: arm names, highest first
+  std::string ordering = report::ordering_text(report::kPaperOrdering, ",");
 };
 
 // The simulation settings the workers serve: those of the first finished run whose config.toml

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/base/errors.hpp"
+#include "report/report_options.hpp"
 
 namespace snakebot::report {
 
@@ -106,7 +107,8 @@ std::vector<std::string> parse_ordering(const std::string& text) {
   const auto fail = [&](const std::string& what) {
     throw InputError("--ordering \"" + excerpt(text) + "\": " + what +
                      "; give two or more arm names, highest first, e.g. "
-                     "--ordering gt,seeding,canonical");
+                     "--ordering " +
+                     ordering_text(kPaperOrdering, ","));
   };
   std::vector<std::string> names;
   std::string name;
@@ -126,6 +128,15 @@ std::vector<std::string> parse_ordering(const std::string& text) {
   }
   if (names.size() < 2) fail("one arm is no ordering");
   return names;
+}
+
+std::string ordering_text(const std::vector<std::string>& ordering, std::string_view separator) {
+  std::string s;
+  for (std::size_t i = 0; i < ordering.size(); ++i) {
+    if (i > 0) s += separator;
+    s += ordering[i];
+  }
+  return s;
 }
 
 }  // namespace snakebot::report

@@ -59,4 +59,8 @@ std::vector<OrderingReading> read_ordering(const std::vector<PairTest>& tests,
 // if fewer than two names, an empty name or a name twice.
 std::vector<std::string> parse_ordering(const std::string& text);
 
+// Arm names, highest first, joined by `separator`: "," gives the form --ordering takes (and
+// parse_ordering reads back), " > " the form headings show.
+std::string ordering_text(const std::vector<std::string>& ordering, std::string_view separator);
+
 }  // namespace snakebot::report

@@ -154,13 +154,6 @@ std::string paper_rows(const std::vector<ApproachStatistics>& rows) {
 }
 
 // "gt > seeding > canonical".
-std::string ordering_text(const std::vector<std::string>& ordering) {
-  std::string s;
-  for (std::size_t i = 0; i < ordering.size(); ++i)
-    s += (i ? " > " : "") + ordering[i];
-  return s;
-}
-
 std::string metric_label(PairMetric m) {
   switch (m) {
     case PairMetric::BestOfRun:
@@ -365,7 +358,7 @@ std::string pairwise_section(const std::vector<PairTest>& tests) {
 
 std::string paper_question_section(const std::vector<PairTest>& tests,
                                    const std::vector<std::string>& ordering) {
-  const std::string order = ordering_text(ordering);
+  const std::string order = ordering_text(ordering, " > ");
   std::string md = ordering == kPaperOrdering ? "## The paper's question: " + order + "?\n\n"
                                               : "## The ordering " + order + "?\n\n";
   const std::vector<OrderingReading> readings = read_ordering(tests, ordering);

@@ -102,6 +102,9 @@ TEST(PaperQuestion, OrderingTextIsArmNamesHighestFirst) {
   EXPECT_EQ(parse_ordering("gt,seeding,canonical"), kPaperOrdering);
   EXPECT_EQ(parse_ordering("gt > seeding > canonical"), kPaperOrdering);
   EXPECT_EQ(parse_ordering("gt-literal,gt"), (std::vector<std::string>{"gt-literal", "gt"}));
+  EXPECT_EQ(ordering_text(kPaperOrdering, ","), "gt,seeding,canonical");
+  EXPECT_EQ(ordering_text(kPaperOrdering, " > "), "gt > seeding > canonical");
+  EXPECT_EQ(parse_ordering(ordering_text(kPaperOrdering, " > ")), kPaperOrdering);
   for (const char* bad : {"gt", "", "gt,,canonical", "gt,seeding,gt", "gt>", " , "}) {
     try {
       parse_ordering(bad);
