@@ -6,35 +6,20 @@
 #include <filesystem>
 #include <string>
 
-#include "common/base/errors.hpp"
 #include "master/experiment.hpp"
 #include "master/stage_policy.hpp"
-#include "support/files.hpp"
-#include "support/scratch_dir.hpp"
+#include "support/design_file.hpp"
 
 namespace snakebot {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::design_error;
+using testing::design_file;
 using ::testing::HasSubstr;
 using ::testing::Not;
 
 const std::string kSmoke = std::string(SNAKEBOT_SOURCE_DIR) + "/configs/smoke.toml";
-
-std::string design(const std::string& name, const std::string& text) {
-  const fs::path p = testing::fresh_scratch_dir("experiment_stage1_" + name) / "design.toml";
-  testing::spit(p, text);
-  return p.string();
-}
-
-std::string error_of(const std::string& path) {
-  try {
-    read_experiment_design(path, "/tmp/out", {});
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 // Four arms; `shared` is the experiment.shared_stage1 line (or nothing), `extra` more tables.
 std::string arms(const std::string& shared, const std::string& extra = "") {
@@ -76,7 +61,7 @@ const std::string kShared = R"(shared_stage1 = ["seeding", "gt", "gt-literal"])"
 
 TEST(ExperimentStage1, SharedArmsSeedStage2FromOneStage1RunPerRunIndex) {
   const ExperimentDesign e =
-      read_experiment_design(design("shared", arms(kShared)), "/tmp/out", {});
+      read_experiment_design(design_file("stage1_shared", arms(kShared)), "/tmp/out", {});
   ASSERT_EQ(e.tasks.size(), 8u);
   EXPECT_EQ(e.shared_stage1, (std::vector<std::string>{"seeding", "gt", "gt-literal"}));
   ASSERT_EQ(e.stage1_runs.size(), 2u);
@@ -107,9 +92,10 @@ TEST(ExperimentStage1, SharedArmsSeedStage2FromOneStage1RunPerRunIndex) {
 }
 
 TEST(ExperimentStage1, TheTasksKeepTheSeedsTheyHaveWithoutASharedStage1) {
-  const ExperimentDesign own = read_experiment_design(design("own", arms("")), "/tmp/out", {});
+  const ExperimentDesign own =
+      read_experiment_design(design_file("stage1_own", arms("")), "/tmp/out", {});
   const ExperimentDesign shared =
-      read_experiment_design(design("shared2", arms(kShared)), "/tmp/out", {});
+      read_experiment_design(design_file("stage1_shared2", arms(kShared)), "/tmp/out", {});
   ASSERT_EQ(own.tasks.size(), shared.tasks.size());
   EXPECT_TRUE(own.stage1_runs.empty());
   for (std::size_t i = 0; i < own.tasks.size(); ++i) {
@@ -124,9 +110,10 @@ TEST(ExperimentStage1, TheTasksKeepTheSeedsTheyHaveWithoutASharedStage1) {
 }
 
 TEST(ExperimentStage1, TheStage1RunsAreTheirOwnEntryOfTheCost) {
-  const ExperimentDesign own = read_experiment_design(design("cost1", arms("")), "/tmp/out", {});
+  const ExperimentDesign own =
+      read_experiment_design(design_file("stage1_cost1", arms("")), "/tmp/out", {});
   const ExperimentDesign shared =
-      read_experiment_design(design("cost2", arms(kShared)), "/tmp/out", {});
+      read_experiment_design(design_file("stage1_cost2", arms(kShared)), "/tmp/out", {});
   const std::vector<ArmCost> a = design_costs(own);
   const std::vector<ArmCost> b = design_costs(shared);
   ASSERT_EQ(a.size(), 4u);
@@ -144,18 +131,18 @@ TEST(ExperimentStage1, TheStage1RunsAreTheirOwnEntryOfTheCost) {
 
 TEST(ExperimentStage1, ArmsMaySpareOnlyStage2Keys) {
   // gt-literal already differs in gp.gt_construction; stage 2's cap may differ too.
-  EXPECT_EQ(error_of(design("ok", arms(kShared))), "");
+  EXPECT_EQ(design_error(design_file("stage1_ok", arms(kShared))), "");
   std::string longer = arms(kShared);
   longer.replace(longer.find("set = { \"gp.gt_construction\" = \"literal\" }"),
                  std::string("set = { \"gp.gt_construction\" = \"literal\" }").size(),
                  "set = { \"gp.gt_construction\" = \"literal\", \"run.stage2_generations\" = 7 }");
-  EXPECT_EQ(error_of(design("stage2", longer)), "");
+  EXPECT_EQ(design_error(design_file("stage1_stage2", longer)), "");
 
   std::string other = arms(kShared);
   other.replace(other.find("set = { \"gp.gt_construction\" = \"literal\" }"),
                 std::string("set = { \"gp.gt_construction\" = \"literal\" }").size(),
                 "set = { \"gp.population_size\" = 12, \"run.stage1_generations\" = 2 }");
-  const std::string message = error_of(design("stage1", other));
+  const std::string message = design_error(design_file("stage1_stage1", other));
   EXPECT_THAT(message, HasSubstr("arms seeding and gt-literal would not run the same stage 1"));
   EXPECT_THAT(message, HasSubstr("gp.population_size:"));
   EXPECT_THAT(message, HasSubstr("run.stage1_generations:"));
@@ -163,17 +150,19 @@ TEST(ExperimentStage1, ArmsMaySpareOnlyStage2Keys) {
 }
 
 TEST(ExperimentStage1, TheListIsCheckedNameByName) {
-  EXPECT_THAT(error_of(design("notlist", arms("shared_stage1 = \"gt\""))),
+  EXPECT_THAT(design_error(design_file("stage1_notlist", arms("shared_stage1 = \"gt\""))),
               HasSubstr("design.toml:5: experiment.shared_stage1 must be a list of arm names"));
-  EXPECT_THAT(error_of(design("unknown", arms("shared_stage1 = [\"seeding\", \"gtt\"]"))),
-              HasSubstr("\"gtt\" is not an arm of the design"));
-  EXPECT_THAT(error_of(design("canonical", arms("shared_stage1 = [\"canonical\", \"gt\"]"))),
+  EXPECT_THAT(
+      design_error(design_file("stage1_unknown", arms("shared_stage1 = [\"seeding\", \"gtt\"]"))),
+      HasSubstr("\"gtt\" is not an arm of the design"));
+  EXPECT_THAT(design_error(
+                  design_file("stage1_canonical", arms("shared_stage1 = [\"canonical\", \"gt\"]"))),
               HasSubstr("arm \"canonical\" has approach canonical, which has no stage 1"));
-  EXPECT_THAT(error_of(design("twice", arms("shared_stage1 = [\"gt\", \"gt\"]"))),
+  EXPECT_THAT(design_error(design_file("stage1_twice", arms("shared_stage1 = [\"gt\", \"gt\"]"))),
               HasSubstr("experiment.shared_stage1 names \"gt\" twice"));
-  EXPECT_THAT(error_of(design("one", arms("shared_stage1 = [\"gt\"]"))),
+  EXPECT_THAT(design_error(design_file("stage1_one", arms("shared_stage1 = [\"gt\"]"))),
               HasSubstr("needs two or more arms"));
-  EXPECT_THAT(error_of(design("number", arms("shared_stage1 = [\"gt\", 3]"))),
+  EXPECT_THAT(design_error(design_file("stage1_number", arms("shared_stage1 = [\"gt\", 3]"))),
               HasSubstr("experiment.shared_stage1 must be a list of names"));
 }
 
@@ -182,7 +171,7 @@ TEST(ExperimentStage1, NoArmIsNamedAfterTheStage1Folder) {
   text.replace(text.find("\"gt-literal\"]"), std::string("\"gt-literal\"]").size(), "\"stage1\"]");
   text.replace(text.find("[arms.gt-literal]"), std::string("[arms.gt-literal]").size(),
                "[arms.stage1]");
-  EXPECT_THAT(error_of(design("reserved", text)),
+  EXPECT_THAT(design_error(design_file("stage1_reserved", text)),
               HasSubstr("\"stage1\" names the folder of the shared stage-1 runs"));
 }
 
@@ -191,18 +180,18 @@ TEST(ExperimentStage1, ASharedArmMayNotSeedItselfOrStopAfterStage1) {
   pool.replace(pool.find("set = { \"gp.gt_construction\" = \"literal\" }"),
                std::string("set = { \"gp.gt_construction\" = \"literal\" }").size(),
                "set = { \"run.seed_pool\" = \"/tmp/pool.xml\" }");
-  EXPECT_THAT(error_of(design("pool", pool)),
+  EXPECT_THAT(design_error(design_file("stage1_pool", pool)),
               HasSubstr("(arm gt-literal): an arm of experiment.shared_stage1 runs both stages"));
   std::string stages = arms(kShared);
   stages.replace(stages.find("set = { \"gp.gt_construction\" = \"literal\" }"),
                  std::string("set = { \"gp.gt_construction\" = \"literal\" }").size(),
                  "set = { \"run.stages\" = \"stage1\" }");
-  EXPECT_THAT(error_of(design("stages", stages)),
+  EXPECT_THAT(design_error(design_file("stage1_stages", stages)),
               HasSubstr("must not set run.seed_pool or run.stages itself"));
 }
 
 TEST(ExperimentStage1, ThePlanReadsTheListToo) {
-  const ExperimentDesign plan = read_experiment_plan(design("plan", arms(kShared)));
+  const ExperimentDesign plan = read_experiment_plan(design_file("stage1_plan", arms(kShared)));
   EXPECT_EQ(plan.shared_stage1, (std::vector<std::string>{"seeding", "gt", "gt-literal"}));
   EXPECT_TRUE(plan.tasks.empty());
 }

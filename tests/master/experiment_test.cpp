@@ -9,32 +9,17 @@
 #include <string>
 
 #include "common/base/errors.hpp"
-#include "support/files.hpp"
-#include "support/scratch_dir.hpp"
+#include "support/design_file.hpp"
 
 namespace snakebot {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::design_error;
+using testing::design_file;
 using ::testing::HasSubstr;
 
 const std::string kSmoke = std::string(SNAKEBOT_SOURCE_DIR) + "/configs/smoke.toml";
-
-// A design file in a fresh folder.
-std::string design(const std::string& name, const std::string& text) {
-  const fs::path p = testing::fresh_scratch_dir("experiment_" + name) / "design.toml";
-  testing::spit(p, text);
-  return p.string();
-}
-
-std::string error_of(const std::string& path) {
-  try {
-    read_experiment_design(path, "/tmp/out", {});
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 const std::string kArms = R"([experiment]
 seed = 3
@@ -60,7 +45,7 @@ set = { "gp.gt_construction" = "literal" }
 )";
 
 TEST(Experiment, ArmsGiveTasksInArmOrderWithTheirOwnOverrides) {
-  const ExperimentDesign e = read_experiment_design(design("arms", kArms), "/tmp/out", {});
+  const ExperimentDesign e = read_experiment_design(design_file("arms", kArms), "/tmp/out", {});
   ASSERT_EQ(e.arms.size(), 4u);
   ASSERT_EQ(e.tasks.size(), 8u);
   EXPECT_EQ(e.tasks[6].arm, "gt-literal");
@@ -76,7 +61,7 @@ TEST(Experiment, ArmsGiveTasksInArmOrderWithTheirOwnOverrides) {
 }
 
 TEST(Experiment, TheOlderFormIsReadAsOneArmPerApproachWithTheSameSeeds) {
-  const ExperimentDesign old = read_experiment_design(design("old", R"([experiment]
+  const ExperimentDesign old = read_experiment_design(design_file("old", R"([experiment]
 seed = 3
 runs = 2
 approaches = ["canonical", "seeding", "gt"]
@@ -86,7 +71,7 @@ seeding = ")" + kSmoke + R"("
 gt = ")" + kSmoke + R"("
 )"),
                                                       "/tmp/out", {});
-  const ExperimentDesign arms = read_experiment_design(design("arms2", kArms), "/tmp/out", {});
+  const ExperimentDesign arms = read_experiment_design(design_file("arms2", kArms), "/tmp/out", {});
   ASSERT_EQ(old.tasks.size(), 6u);
   for (std::size_t i = 0; i < old.tasks.size(); ++i) {
     EXPECT_EQ(old.tasks[i].arm, old.tasks[i].approach);
@@ -110,25 +95,25 @@ approach = "gt"
 config = "no-such.toml"
 set = { "gp.gt_construction" = "literal" }
 )";
-  const ExperimentDesign plan = read_experiment_plan(design("plan", missing));
+  const ExperimentDesign plan = read_experiment_plan(design_file("plan", missing));
   EXPECT_EQ(plan.runs, 6);
   EXPECT_EQ(plan.seed, 3u);
   ASSERT_EQ(plan.arms.size(), 2u);
   EXPECT_EQ(plan.arms[1].name, "gt-literal");
   EXPECT_EQ(plan.arms[1].approach, "gt");
   EXPECT_TRUE(plan.tasks.empty());
-  EXPECT_THROW(read_experiment_design(design("plan2", missing), "/tmp/out", {}), InputError)
+  EXPECT_THROW(read_experiment_design(design_file("plan2", missing), "/tmp/out", {}), InputError)
       << "the design itself loads the run configs";
   // The same as the design's own reading of a design that loads.
-  const ExperimentDesign full = read_experiment_design(design("plan3", kArms), "/tmp/out", {});
-  const ExperimentDesign same = read_experiment_plan(design("plan4", kArms));
+  const ExperimentDesign full = read_experiment_design(design_file("plan3", kArms), "/tmp/out", {});
+  const ExperimentDesign same = read_experiment_plan(design_file("plan4", kArms));
   ASSERT_EQ(same.arms.size(), full.arms.size());
   for (std::size_t i = 0; i < same.arms.size(); ++i)
     EXPECT_EQ(same.arms[i].name, full.arms[i].name);
   EXPECT_EQ(same.runs, full.runs);
   // And checked alike.
   try {
-    read_experiment_plan(design("plan5", "[experiment]\nruns = \"two\"\n"));
+    read_experiment_plan(design_file("plan5", "[experiment]\nruns = \"two\"\n"));
     ADD_FAILURE() << "runs = \"two\" accepted";
   } catch (const InputError& e) {
     EXPECT_THAT(e.what(), HasSubstr("design.toml"));
@@ -139,88 +124,83 @@ set = { "gp.gt_construction" = "literal" }
 TEST(Experiment, ArmsAreCheckedOneByOne) {
   const std::string head = "[experiment]\nruns = 1\n";
   const std::string gt = "approach = \"gt\"\nconfig = \"" + kSmoke + "\"\n";
-  EXPECT_THAT(error_of(design("name", head + "arms = [\"gt/x\"]\n[arms.\"gt/x\"]\n" + gt)),
+  EXPECT_THAT(design_error(design_file("name", head + "arms = [\"gt/x\"]\n[arms.\"gt/x\"]\n" + gt)),
               HasSubstr("is not an arm name"));
-  EXPECT_THAT(error_of(design("twice", head + "arms = [\"a\", \"a\"]\n[arms.a]\n" + gt)),
+  EXPECT_THAT(design_error(design_file("twice", head + "arms = [\"a\", \"a\"]\n[arms.a]\n" + gt)),
               HasSubstr("names \"a\" twice"));
-  EXPECT_THAT(error_of(design("missing", head + "arms = [\"a\", \"b\"]\n[arms.a]\n" + gt)),
+  EXPECT_THAT(design_error(design_file("missing", head + "arms = [\"a\", \"b\"]\n[arms.a]\n" + gt)),
               HasSubstr("\"arms.b\" is missing"));
+  EXPECT_THAT(design_error(design_file(
+                  "spare", head + "arms = [\"a\"]\n[arms.a]\n" + gt + "[arms.b]\n" + gt)),
+              HasSubstr("arms.b"));
   EXPECT_THAT(
-      error_of(design("spare", head + "arms = [\"a\"]\n[arms.a]\n" + gt + "[arms.b]\n" + gt)),
-      HasSubstr("arms.b"));
-  EXPECT_THAT(error_of(design("approach", head +
-                                              "arms = [\"a\"]\n[arms.a]\napproach = \"typical\"\n"
-                                              "config = \"" +
-                                              kSmoke + "\"\n")),
-              HasSubstr("arms.a.approach"));
-  EXPECT_THAT(error_of(design("config", head + "arms = [\"a\"]\n[arms.a]\napproach = \"gt\"\n")),
-              HasSubstr("arms.a.config"));
-  EXPECT_THAT(error_of(design("set", head + "arms = [\"a\"]\n[arms.a]\n" + gt + "set = 3\n")),
-              HasSubstr("must be a table of overrides"));
-  EXPECT_THAT(error_of(design("key", head + "arms = [\"a\"]\n[arms.a]\n" + gt + "colour = 1\n")),
-              HasSubstr("arms.a.colour"));
-  EXPECT_THAT(error_of(design("badset", head + "arms = [\"a\"]\n[arms.a]\n" + gt +
-                                            "set = { \"gp.population_siz\" = 3 }\n")),
+      design_error(design_file("approach", head +
+                                               "arms = [\"a\"]\n[arms.a]\napproach = \"typical\"\n"
+                                               "config = \"" +
+                                               kSmoke + "\"\n")),
+      HasSubstr("arms.a.approach"));
+  EXPECT_THAT(
+      design_error(design_file("config", head + "arms = [\"a\"]\n[arms.a]\napproach = \"gt\"\n")),
+      HasSubstr("arms.a.config"));
+  EXPECT_THAT(
+      design_error(design_file("set", head + "arms = [\"a\"]\n[arms.a]\n" + gt + "set = 3\n")),
+      HasSubstr("must be a table of overrides"));
+  EXPECT_THAT(
+      design_error(design_file("key", head + "arms = [\"a\"]\n[arms.a]\n" + gt + "colour = 1\n")),
+      HasSubstr("arms.a.colour"));
+  EXPECT_THAT(design_error(design_file("badset", head + "arms = [\"a\"]\n[arms.a]\n" + gt +
+                                                     "set = { \"gp.population_siz\" = 3 }\n")),
               HasSubstr("population_siz"));
-  EXPECT_THAT(
-      error_of(design("both", head + "arms = [\"a\"]\napproaches = [\"gt\"]\n[arms.a]\n" + gt)),
-      HasSubstr("not both"));
-  EXPECT_THAT(error_of(design("none", head)), HasSubstr("the design has no arms"));
-  EXPECT_THAT(error_of(design(
+  EXPECT_THAT(design_error(design_file(
+                  "both", head + "arms = [\"a\"]\napproaches = [\"gt\"]\n[arms.a]\n" + gt)),
+              HasSubstr("not both"));
+  EXPECT_THAT(design_error(design_file("none", head)), HasSubstr("the design has no arms"));
+  EXPECT_THAT(design_error(design_file(
                   "configs", head + "arms = [\"a\"]\n[arms.a]\n" + gt + "[configs]\ngt = \"x\"\n")),
               HasSubstr("[configs] belongs to experiment.approaches"));
-}
-
-std::string error_with(const std::string& path, const std::vector<std::string>& sets) {
-  try {
-    read_experiment_design(path, "/tmp/out", sets);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // Run config keys reach the arms only through [set] or an arm's set, whole and quoted: the other
 // forms are refused with the form that works, on the command line or in the file.
 TEST(Experiment, RunConfigKeysGivenToTheDesignShowTheFormThatWorks) {
-  const std::string path = design("forms", kArms);
-  EXPECT_EQ(error_with(path, {"gp.population_size=20"}),
+  const std::string path = design_file("forms", kArms);
+  EXPECT_EQ(design_error(path, {"gp.population_size=20"}),
             "--set gp.population_size=20: [gp] is a table of a run config, not of an experiment "
             "design; to set gp.population_size in the arms' run configs: for every arm, --set "
             "'set.\"gp.population_size\"=20'; for one arm, --set "
             "'arms.canonical.set.\"gp.population_size\"=20'");
-  EXPECT_EQ(error_with(path, {"set.gp.population_size=20"}),
+  EXPECT_EQ(design_error(path, {"set.gp.population_size=20"}),
             "--set set.gp.population_size=20: [set] takes a run config's keys whole, in quotes: "
             "--set 'set.\"gp.population_size\"=20' overrides gp.population_size of every arm's "
             "run config");
-  EXPECT_EQ(error_with(path, {"arms.gt.set.gp.gt_construction=literal"}),
+  EXPECT_EQ(design_error(path, {"arms.gt.set.gp.gt_construction=literal"}),
             "--set arms.gt.set.gp.gt_construction=literal: [arms.gt.set] takes a run config's "
             "keys whole, in quotes: --set 'arms.gt.set.\"gp.gt_construction\"=literal' overrides "
             "gp.gt_construction of the arm's run config");
   // The forms shown work.
-  EXPECT_EQ(error_with(path, {"set.\"gp.population_size\"=20",
-                              "arms.gt.set.\"gp.gt_construction\"=literal"}),
+  EXPECT_EQ(design_error(path, {"set.\"gp.population_size\"=20",
+                                "arms.gt.set.\"gp.gt_construction\"=literal"}),
             "");
   // In the file: its line, and the TOML to write.
-  const std::string table = design("file-gp", kArms + "\n[gp]\npopulation_size = 20\n");
-  EXPECT_EQ(error_of(table),
+  const std::string table = design_file("file-gp", kArms + "\n[gp]\npopulation_size = 20\n");
+  EXPECT_EQ(design_error(table),
             table +
                 ":23: [gp] is a table of a run config, not of an experiment design; to set "
                 "gp.population_size in the arms' run configs: for every arm, "
                 "\"gp.population_size\" = 20 in [set]; for one arm, set = { "
                 "\"gp.population_size\" = 20 } in its [arms.NAME]");
-  const std::string nested = design("file-set", kArms + "\n[set.gp]\npopulation_size = 20\n");
-  EXPECT_EQ(error_of(nested), nested +
-                                  ":23: [set] takes a run config's keys whole, in quotes: "
-                                  "\"gp.population_size\" = 20 in [set] overrides "
-                                  "gp.population_size of every arm's run config");
+  const std::string nested = design_file("file-set", kArms + "\n[set.gp]\npopulation_size = 20\n");
+  EXPECT_EQ(design_error(nested), nested +
+                                      ":23: [set] takes a run config's keys whole, in quotes: "
+                                      "\"gp.population_size\" = 20 in [set] overrides "
+                                      "gp.population_size of every arm's run config");
   // Neither the design's nor a run config's: the nearest design table.
-  EXPECT_EQ(error_with(path, {"experimnt.runs=3"}),
+  EXPECT_EQ(design_error(path, {"experimnt.runs=3"}),
             "--set experimnt.runs=3: unknown table \"experimnt\"; did you mean [experiment]?");
 }
 
 TEST(Experiment, ARunConfigGivenAsADesignGetsTheEvolveCommand) {
-  EXPECT_EQ(error_of(kSmoke),
+  EXPECT_EQ(design_error(kSmoke),
             kSmoke +
                 " is a run config ([fitness], [gp], [physics], [run]), not an experiment design: "
                 "run it with `snakebot evolve --config " +
@@ -233,7 +213,7 @@ TEST(Experiment, ARunConfigGivenAsADesignGetsTheEvolveCommand) {
 // the same design as today's absolute form. More runs grow it; fewer runs, or any other change,
 // are refused naming the key.
 TEST(Experiment, DesignsAreComparedKeyByKeyWithConfigPathsResolved) {
-  const std::string relative = design("relative", R"([experiment]
+  const std::string relative = design_file("relative", R"([experiment]
 seed = 3
 runs = 2
 approaches = ["gt"]
@@ -271,7 +251,7 @@ gt = "smoke.toml"
 // run.seed_pool is relative to the working directory, as in a run config: the design written into
 // the experiment folder holds it absolute, and compares equal to the file it came from.
 TEST(Experiment, ASeedPoolIsRecordedAbsoluteAndComparesEqual) {
-  const std::string path = design("seed_pool", R"([experiment]
+  const std::string path = design_file("seed_pool", R"([experiment]
 seed = 3
 runs = 1
 arms = ["gt", "seeding"]
