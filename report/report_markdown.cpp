@@ -153,7 +153,6 @@ std::string paper_rows(const std::vector<ApproachStatistics>& rows) {
   return s;
 }
 
-// "gt > seeding > canonical".
 std::string metric_label(PairMetric m) {
   switch (m) {
     case PairMetric::BestOfRun:
