@@ -10,6 +10,7 @@
 
 #include "common/base/errors.hpp"
 #include "support/design_file.hpp"
+#include "support/files.hpp"
 
 namespace snakebot {
 namespace {
