@@ -34,8 +34,8 @@ cd "$scratch"
 export SNAKEBOT="$build/app/snakebot" SNAKEBOT_HOME="$root"
 [ -x "$SNAKEBOT" ] || { fail "$SNAKEBOT is not built"; exit 1; }
 run_config="$root/configs/smoke.toml"
-# Long enough (3 + 25 generations, a few seconds) to be preempted in the middle.
-run_args=(--set run.stage2_generations=25)
+# Long enough (3 + 60 generations, about 6 s on an idle core) to be preempted in the middle.
+run_args=(--set run.stage2_generations=60)
 
 # stats.csv without its wall_seconds column: what must be identical between two runs.
 stats_without_time() {
@@ -121,20 +121,23 @@ preempt_and_resume() {
   # One task: 2 ranks, the master sharing the worker's core (srun --overcommit / mpirun --oversubscribe).
   id=$(SNAKEBOT_LAUNCHER=$launcher sbatch --parsable --ntasks=1 --output="$log" "$@" \
     "$root/slurm/evolve.sbatch" --config "$run_config" --out "$scratch/$name" --seed 7 "${run_args[@]}")
+  # The master (rank 0) is looked up as soon as it starts, so that from generation 3 on only the
+  # freeze is left to do: a lookup after generation 3 raced the run's end on a loaded machine.
+  local master sig=10 signal_cmd=(scancel -b -s USR1 "$id")
+  if [ "$launcher" = srun ]; then sig=15 signal_cmd=(scancel -s TERM "$id"); fi
+  if ! _slurm_until 30 snakebot_pid "--out $scratch/$name( |\$)" 0; then
+    fail "$name: no master process of the run found within 30 s (status '$(snakebot_run_status "$scratch/$name")')"
+    scancel "$id"
+    return
+  fi
+  master=$(snakebot_pid "--out $scratch/$name( |\$)" 0)
   if ! _slurm_until 30 bash -c "[ \$(( \$(wc -l < $scratch/$name/stats.csv 2>/dev/null || echo 0) )) -ge 4 ]"; then
     fail "$name: the run did not reach generation 3 within 30 s (status '$(snakebot_run_status "$scratch/$name")')"
     scancel "$id"
     return
   fi
-  # The master (rank 0) is frozen from generation 3 until the signal has reached it: the run
-  # cannot end first. It must still be running then, with generations left.
-  local master sig=10 signal_cmd=(scancel -b -s USR1 "$id")
-  if [ "$launcher" = srun ]; then sig=15 signal_cmd=(scancel -s TERM "$id"); fi
-  if ! master=$(snakebot_pid "--out $scratch/$name( |\$)" 0); then
-    fail "$name: no master process of the run found"
-    scancel "$id"
-    return
-  fi
+  # Frozen from generation 3 until the signal has reached it, the run cannot end first. It must
+  # still be running then, with generations left.
   if ! frozen_signal "$master" "$sig" "$name" mid_run_then "$scratch/$name" "${signal_cmd[@]}"; then
     fail "$name: the run was not going with generations left when frozen (status '$(snakebot_run_status "$scratch/$name")', $(rows "$scratch/$name") of $(rows ref) generations), or the signal failed"
     scancel "$id"
