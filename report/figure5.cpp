@@ -2,13 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iterator>
 #include <string>
 #include <vector>
 
 #include "report/convergence_plot.hpp"
 #include "report/figure5_data.hpp"
 #include "report/gnuplot.hpp"
+#include "report/palette.hpp"
 
 namespace snakebot::report {
 
@@ -18,37 +18,7 @@ namespace {
 
 // The series name of a shared stage 1 (experiment.shared_stage1): its runs drawn once, in a colour
 // of their own, as fig5_stage1_shared.dat.
-constexpr const char* kSharedSeries = "shared";
-
-// Each arm's colour: the paper's three approaches keep theirs; other arms (ablations such as
-// gt-literal) take the next of a few more, in their order.
-class Palette {
- public:
-  explicit Palette(const ExperimentFolder& ex) {
-    for (const ArmRuns& a : ex.arms)
-      if (a.name != "canonical" && a.name != "seeding" && a.name != "gt") others_.push_back(a.name);
-  }
-  std::string of(const std::string& arm) const {
-    if (arm == kSharedSeries) return "#6a3d9a";
-    if (arm == "canonical") return "#303030";
-    if (arm == "seeding") return "#0040c0";
-    if (arm == "gt") return "#c02020";
-    static constexpr const char* kMore[] = {"#208020", "#7030a0", "#d07000", "#008080", "#806020"};
-    const auto at = std::find(others_.begin(), others_.end(), arm);
-    return kMore[static_cast<std::size_t>(at - others_.begin()) % std::size(kMore)];
-  }
-  // The same, mostly transparent (gnuplot's #AARRGGBB, AA = 0 opaque): a single run's line, faint
-  // alone and darker where many runs pass; more transparent in a panel of more than 25 runs, so
-  // that one of 40 or 80 runs still reads.
-  std::string faint(const std::string& arm, std::size_t runs_in_panel) const {
-    std::string c = of(arm);
-    c.insert(1, runs_in_panel > 25 ? "d0" : "b0");
-    return c;
-  }
-
- private:
-  std::vector<std::string> others_;
-};
+constexpr const char* kSharedSeries = kSharedStage1Series;
 
 // A column of a Figure 5 data file drawn no higher than the panel's top: values above it (an open
 // exit's, or stage 1's best runs) are drawn at the top, and the panel says how many runs are.
@@ -124,7 +94,7 @@ std::vector<Panel> arrange_panels(const ExperimentFolder& ex, Figure5X axis,
 
 // The legend: each arm's colour, then what the lines are, then what some panel draws.
 std::vector<LegendEntry> figure5_legend(const ExperimentFolder& ex,
-                                        const std::vector<Panel>& panels, const Palette& palette,
+                                        const std::vector<Panel>& panels, const ArmPalette& palette,
                                         double threshold) {
   std::vector<LegendEntry> legend;
   bool any_unfinished = false, any_rough = false;
@@ -166,7 +136,7 @@ std::vector<LegendEntry> figure5_legend(const ExperimentFolder& ex,
 // What drawing a panel needs besides the panel itself.
 struct Drawing {
   const fs::path& out_dir;
-  const Palette& palette;
+  const ArmPalette& palette;
   Figure5X axis;
   double threshold;
   double corridor_x;  // the corridor panels' shared x range (against evaluations)
@@ -304,7 +274,7 @@ FigureResult write_figure5(const ExperimentFolder& ex, const fs::path& out_dir, 
                            double threshold, Figure5X axis,
                            const std::vector<std::string>& shared_stage1) {
   fs::create_directories(out_dir);
-  const Palette palette(ex);
+  const ArmPalette palette(ex);
   const std::vector<Panel> panels = arrange_panels(ex, axis, shared_stage1);
   // The quartiles, and the corridor panels' x range.
   std::vector<std::vector<SeriesQuartiles>> quartiles;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/base/sample_summary.hpp"
 #include "report/gnuplot.hpp"
 
 namespace snakebot::report {
@@ -16,14 +17,6 @@ std::optional<std::size_t> row_at(const RunCurve& run, double x) {
   const auto after = std::upper_bound(run.x.begin(), run.x.end(), x);
   if (after == run.x.begin()) return std::nullopt;
   return static_cast<std::size_t>(after - run.x.begin()) - 1;
-}
-
-// The q-quantile of sorted values, linear between order statistics (R's type 7, NumPy's default).
-double quantile(const std::vector<double>& sorted, double q) {
-  const double h = static_cast<double>(sorted.size() - 1) * q;
-  const auto lo = static_cast<std::size_t>(std::floor(h));
-  if (lo + 1 >= sorted.size()) return sorted.back();
-  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[lo + 1] - sorted[lo]);
 }
 
 }  // namespace
@@ -88,10 +81,10 @@ SeriesQuartiles summarise_series(const StageSeries& s) {
     std::sort(so_far.begin(), so_far.end());
     std::sort(best.begin(), best.end());
     const bool any = !so_far.empty();
-    out.q1.push_back(any ? quantile(so_far, 0.25) : nan);
-    out.median.push_back(any ? quantile(so_far, 0.5) : nan);
-    out.q3.push_back(any ? quantile(so_far, 0.75) : nan);
-    out.generation_median.push_back(any ? quantile(best, 0.5) : nan);
+    out.q1.push_back(any ? quantile_of_sorted(so_far, 0.25) : nan);
+    out.median.push_back(any ? quantile_of_sorted(so_far, 0.5) : nan);
+    out.q3.push_back(any ? quantile_of_sorted(so_far, 0.75) : nan);
+    out.generation_median.push_back(any ? quantile_of_sorted(best, 0.5) : nan);
     out.runs.push_back(static_cast<int>(so_far.size()));
   }
   return out;

@@ -23,14 +23,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const RunFolder* find_run(const ExperimentFolder& ex, const std::string& approach, int index) {
-  for (const ArmRuns& a : ex.arms)
-    if (a.name == approach)
-      for (const RunFolder& r : a.runs)
-        if (r.index == index) return &r;
-  return nullptr;
-}
-
 // "gt run-02"
 std::string run_title(const std::string& approach, int run) {
   return approach + " " + run_folder_name(run);

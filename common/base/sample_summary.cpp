@@ -12,6 +12,14 @@ double median_of_sorted(std::span<const double> sorted) {
   return sorted.size() % 2 == 1 ? sorted[half] : 0.5 * (sorted[half - 1] + sorted[half]);
 }
 
+double quantile_of_sorted(std::span<const double> sorted, double q) {
+  if (sorted.empty()) return 0.0;
+  const double h = static_cast<double>(sorted.size() - 1) * q;
+  const auto lo = static_cast<std::size_t>(std::floor(h));
+  if (lo + 1 >= sorted.size()) return sorted.back();
+  return sorted[lo] + (h - static_cast<double>(lo)) * (sorted[lo + 1] - sorted[lo]);
+}
+
 SampleSummary summarize(std::span<const double> values) {
   SampleSummary s;
   s.n = static_cast<int>(values.size());

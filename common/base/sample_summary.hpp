@@ -23,4 +23,8 @@ SampleSummary summarize(std::span<const double> values);
 // count); 0 for an empty span.
 double median_of_sorted(std::span<const double> sorted);
 
+// The q-quantile (q in [0, 1]) of values already sorted in ascending order, linear between order
+// statistics (R's type 7, NumPy's default): q = 0.5 is the median. 0 for an empty span.
+double quantile_of_sorted(std::span<const double> sorted, double q);
+
 }  // namespace snakebot

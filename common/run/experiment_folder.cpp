@@ -78,6 +78,14 @@ std::vector<RunFolderPlace> list_run_folders(const fs::path& dir) {
   return out;
 }
 
+const RunFolder* find_run(const ExperimentFolder& ex, const std::string& arm, int index) {
+  for (const ArmRuns& a : ex.arms)
+    if (a.name == arm)
+      for (const RunFolder& r : a.runs)
+        if (r.index == index) return &r;
+  return nullptr;
+}
+
 ExperimentFolder read_experiment_folder(const fs::path& dir) {
   if (!fs::is_directory(dir)) throw InputError(dir.string() + ": not a directory");
   ExperimentFolder ex;

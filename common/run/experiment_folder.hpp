@@ -60,6 +60,9 @@ std::vector<RunFolderPlace> list_run_folders(const std::filesystem::path& dir);
 // at all.
 ExperimentFolder read_experiment_folder(const std::filesystem::path& dir);
 
+// Run `index` of arm `arm` in `ex`, or nullptr if the experiment folder has no such run folder.
+const RunFolder* find_run(const ExperimentFolder& ex, const std::string& arm, int index);
+
 // A run of stage 2 alone seeded from a shared stage-1 run, made whole: the stage-1 run's stats
 // rows first, then the run's own, their cumulative evaluations, simulations and wall seconds
 // continued from the stage-1 run's totals, and the summary's counters summed; the paired run then

@@ -38,6 +38,19 @@ TEST(MedianOfSorted, EvenOddAndEmpty) {
   EXPECT_DOUBLE_EQ(median_of_sorted({}), 0.0);
 }
 
+// R's type 7 (NumPy's default): h = (n − 1) q, linear between the order statistics around it.
+TEST(QuantileOfSorted, LinearBetweenOrderStatisticsAsRType7) {
+  const std::vector<double> v = {1, 2, 4, 10};
+  EXPECT_DOUBLE_EQ(quantile_of_sorted(v, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(quantile_of_sorted(v, 0.25), 1.75);  // h = 0.75
+  EXPECT_DOUBLE_EQ(quantile_of_sorted(v, 0.5), median_of_sorted(v));
+  EXPECT_DOUBLE_EQ(quantile_of_sorted(v, 0.75), 5.5);  // h = 2.25
+  EXPECT_DOUBLE_EQ(quantile_of_sorted(v, 1.0), 10.0);
+  const std::vector<double> one = {7};
+  EXPECT_DOUBLE_EQ(quantile_of_sorted(one, 0.25), 7.0);
+  EXPECT_DOUBLE_EQ(quantile_of_sorted({}, 0.5), 0.0);
+}
+
 TEST(Summarize, MeanSumsInAscendingOrder) {
   // 1e16 + 1 + 1 loses both ones when summed in this order, keeps them when the ones come first.
   const std::vector<double> v = {1e16, 1.0, 1.0};

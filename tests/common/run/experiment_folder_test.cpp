@@ -55,6 +55,10 @@ TEST_F(ExperimentFolderFiles, TheExperimentFolderLayout) {
   EXPECT_EQ(ex.arms[1].runs[1].index, 1);
   EXPECT_EQ(ex.arms[1].runs[1].arm, "gt");
   EXPECT_TRUE(ex.arms[1].runs[1].finished());
+  ASSERT_NE(find_run(ex, "canonical", 10), nullptr);
+  EXPECT_EQ(find_run(ex, "canonical", 10)->dir, run_folder_path(dir_, "canonical", 10));
+  EXPECT_EQ(find_run(ex, "canonical", 3), nullptr);
+  EXPECT_EQ(find_run(ex, "seeding", 0), nullptr);
 }
 
 // A finished run folder of `rows` rows of `stage`, counting `evaluations` per row.
