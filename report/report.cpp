@@ -1,8 +1,11 @@
 #include "report/report.hpp"
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "report/robust_figure.hpp"
 
 namespace snakebot::report {
 
@@ -50,7 +53,8 @@ std::string report_page(const ExperimentFolder& ex, const ReportOptions& options
                         const ReportExtras& extras, const std::vector<ApproachStatistics>& stats,
                         const std::vector<PairTest>& tests,
                         const std::vector<std::pair<std::string, int>>& missing, bool re_evaluated,
-                        const FigureResult& figure5) {
+                        const FigureResult& figure5,
+                        const std::optional<FigureResult>& robust_figure) {
   std::string md = report_heading(ex);
   md += partial_experiment_markdown(ex, options.design, missing);
   md += table2_section(stats, options, re_evaluated, extras.robustness_note);
@@ -60,7 +64,7 @@ std::string report_page(const ExperimentFolder& ex, const ReportOptions& options
   md += best_genomes_section(ex, extras.best_genomes, options);
   md += figure6_section(extras);
   md += replays_section(extras.replays);
-  md += robustness_section(extras, options.success_threshold);
+  md += robustness_section(extras, options.success_threshold, robust_figure);
   md += simulation_problems_markdown(extras.simulation_problems);
   return md;
 }
@@ -85,8 +89,12 @@ ReportResult write_report(const ExperimentFolder& found, const fs::path& out_dir
       write_figure5(ex, out_dir, options.rendering, options.success_threshold, options.figure5_x,
                     options.design ? options.design->shared_stage1 : std::vector<std::string>{});
   write_robustness_csvs(out_dir, extras);
+  std::optional<FigureResult> robust_figure;
+  if (!robust.empty())
+    robust_figure = write_robust_figure(robust_groups(ex, robust), robust.front().trials, out_dir,
+                                        options.rendering);
   write_text_file(result.markdown, report_page(ex, options, extras, stats, tests, missing,
-                                               !robust.empty(), result.figure5));
+                                               !robust.empty(), result.figure5, robust_figure));
   return result;
 }
 

@@ -498,7 +498,33 @@ std::string replays_section(const std::vector<ReplayLink>& replays) {
   return md;
 }
 
-std::string robustness_section(const ReportExtras& extras, double threshold) {
+namespace {
+
+// The robust values' figure, or why it was not rendered, and what it shows.
+std::string robust_figure_markdown(const FigureResult& figure) {
+  std::string md = "### The robust value of every run\n\n";
+  if (figure.rendered)
+    md += "![Robust values](robust_values.png)\n\n" + vector_link(figure) + "\n\n";
+  else
+    md += "The figure was not rendered: " + figure.message + "\n\n";
+  md +=
+      "(a) Each finished run's robust value (its best genome's mean fitness over the unseen "
+      "trials above), one point per run, per approach and, where the design shares a stage 1, "
+      "for the stage-1 seeds (the genome each paired run r starts from, re-run on the same "
+      "trials): a box from the lower to the upper quartile, a bar at the median; the points are "
+      "spread across their column by run number only, so that equal values stay apart. (b) Each "
+      "run's robust value against its best-of-run fitness (summary.json's `best_fitness`), with "
+      "the dashed line where they are equal: how far a run's best-of-run, the largest of its many "
+      "single noisy trials, lies above what its best genome does on maps it has not seen. Data: "
+      "`robust_values.dat` (group, x, robust value, best-of-run, run; one block per group), "
+      "script `robust_values.gp`.\n\n";
+  return md;
+}
+
+}  // namespace
+
+std::string robustness_section(const ReportExtras& extras, double threshold,
+                               const std::optional<FigureResult>& robust_figure) {
   std::string md = "## Robustness on unseen maps\n\n";
   if (extras.robustness) {
     md += robustness_markdown(*extras.robustness, threshold);
@@ -506,6 +532,7 @@ std::string robustness_section(const ReportExtras& extras, double threshold) {
         "\nCSV: [robustness.csv](robustness.csv), every trial: "
         "[robustness_trials.csv](robustness_trials.csv). " +
         extras.robustness_note + "\n\n";
+    if (robust_figure) md += robust_figure_markdown(*robust_figure);
   } else {
     md +=
         "Not in this report (`snakebot report --robustness N`, or no finished run with a "

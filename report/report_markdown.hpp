@@ -2,6 +2,7 @@
 // the text that says what a table or figure shows and how its values are computed.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,8 +45,10 @@ std::string best_genomes_section(const ExperimentFolder& ex, const std::vector<B
 std::string figure6_section(const ReportExtras& extras);
 // A link per replay page, or why there is none.
 std::string replays_section(const std::vector<ReplayLink>& replays);
-// The robustness table on unseen maps, or why it is not in the report.
-std::string robustness_section(const ReportExtras& extras, double threshold);
+// The robustness table on unseen maps and the figure of every run's robust value (if it was
+// drawn: `robust_figure`), or why they are not in the report.
+std::string robustness_section(const ReportExtras& extras, double threshold,
+                               const std::optional<FigureResult>& robust_figure);
 // The best genomes the simulation-backed parts could not use, and why; "" if none.
 std::string simulation_problems_markdown(const std::vector<std::string>& problems);
 

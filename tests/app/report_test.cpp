@@ -49,6 +49,8 @@ void expect_figure6_reproduces_the_best(const std::string& out, const std::strin
   EXPECT_THAT(r.output,
               HasSubstr("report: " + out + "/report/report.md (6 finished, 0 unfinished"));
   const std::string md = slurp(out + "/report/report.md");
+  EXPECT_FALSE(std::filesystem::exists(out + "/report/robust_values.dat")) << "no robust values";
+  EXPECT_THAT(md, Not(HasSubstr("### The robust value of every run")));
   // "- **gt**: gt run-01: fitness 10.5 (ok), map seed 1, trial seed N (its evolution map, rough
   // terrain as at stage-2 generation 1; in evolution 10.5 over 1 trial(s)). ..."
   int captions = 0;
@@ -152,6 +154,11 @@ TEST(Report, RobustnessUnderMpiMatchesOneRank) {
   EXPECT_GT(std::count(trials.begin(), trials.end(), '\n'), 18) << trials;
   EXPECT_EQ(slurp(base + "/r3/robustness_trials.csv"), trials);
   EXPECT_EQ(slurp(base + "/r3/robustness.csv"), slurp(base + "/r1/robustness.csv"));
+  // The robust values' figure: its data from the same trials, the section naming its script.
+  EXPECT_EQ(slurp(base + "/r3/robust_values.dat"), slurp(base + "/r1/robust_values.dat"));
+  EXPECT_THAT(slurp(base + "/r1/report.md"),
+              HasSubstr("### The robust value of every run\n\nThe figure was not rendered: "));
+  EXPECT_THAT(slurp(base + "/r1/report.md"), HasSubstr("script `robust_values.gp`"));
   // Table 2's robust rows and the pairwise tests on them come from the same trials.
   EXPECT_EQ(slurp(base + "/r3/table2.csv"), slurp(base + "/r1/table2.csv"));
   EXPECT_EQ(slurp(base + "/r3/pairwise_tests.csv"), slurp(base + "/r1/pairwise_tests.csv"));
