@@ -12,11 +12,6 @@ namespace snakebot::report {
 namespace {
 
 // "Vector: [fig5.pdf](fig5.pdf)."
-std::string vector_link(const FigureResult& f) {
-  const std::string name = f.vector.filename().string();
-  return "Vector: [" + name + "](" + name + ").";
-}
-
 std::string effort_text(const ApproachStatistics& s) {
   if (!s.population) return "n/a (" + s.population_source + ")";
   if (!s.effort.effort) return "∞ (no success)";
@@ -398,13 +393,17 @@ std::string paper_question_section(const std::vector<PairTest>& tests,
   return md;
 }
 
+std::string figure_markdown(const FigureResult& f, const std::string& what) {
+  if (!f.rendered)
+    return "`" + f.script.filename().string() + "` not rendered: " + f.message + "\n\n";
+  const std::string png = f.png.filename().string(), vec = f.vector.filename().string();
+  return "![" + what + "](" + png + ")\n\nVector: [" + vec + "](" + vec + ").\n\n";
+}
+
 std::string figure5_section(const FigureResult& figure5, const ReportOptions& options) {
   const std::string threshold = fmt("%g", options.success_threshold);
   std::string md = "## Figure 5: fitness convergence\n\n";
-  if (figure5.rendered)
-    md += "![Figure 5](fig5.png)\n\n" + vector_link(figure5) + "\n\n";
-  else
-    md += "Figure 5 was not rendered: " + figure5.message + "\n\n";
+  md += figure_markdown(figure5, "Figure 5");
   md +=
       "Panels in the paper's order: canonical GP's corridor, stage 1 (sensorless, on the plain) "
       "of the two-stage approaches (a stage 1 that approaches share, the design's "
@@ -444,10 +443,7 @@ std::string figure6_section(const ReportExtras& extras) {
         "Not in this report (`--no-figure6` was given, or no finished run has a readable "
         "best.xml).\n\n";
   } else {
-    if (extras.figure6_stacked && extras.figure6_stacked->rendered)
-      md += "![Figure 6](fig6.png)\n\n" + vector_link(*extras.figure6_stacked) + "\n\n";
-    else if (extras.figure6_stacked)
-      md += "`fig6.gp` not rendered: " + extras.figure6_stacked->message + "\n\n";
+    if (extras.figure6_stacked) md += figure_markdown(*extras.figure6_stacked, "Figure 6");
     md += extras.figure6_note +
           " Seen from above, one x range for all panels, the corridor's to 0.3 m past its exit "
           "(a metre as long across as along): the centre of mass (thick, black) and the central "
@@ -503,10 +499,7 @@ namespace {
 // The robust values' figure, or why it was not rendered, and what it shows.
 std::string robust_figure_markdown(const FigureResult& figure) {
   std::string md = "### The robust value of every run\n\n";
-  if (figure.rendered)
-    md += "![Robust values](robust_values.png)\n\n" + vector_link(figure) + "\n\n";
-  else
-    md += "The figure was not rendered: " + figure.message + "\n\n";
+  md += figure_markdown(figure, "Robust values");
   md +=
       "(a) Each finished run's robust value (its best genome's mean fitness over the unseen "
       "trials above), one point per run, per approach and, where the design shares a stage 1, "

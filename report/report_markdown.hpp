@@ -36,6 +36,9 @@ std::string pairwise_section(const std::vector<PairTest>& tests);
 // their shifts, intervals and verdicts, the verdict per metric and the rule; or why it is not read.
 std::string paper_question_section(const std::vector<PairTest>& tests,
                                    const std::vector<std::string>& ordering);
+// "![what](<png>)" and a link to the vector file beside it, or why the figure was not rendered
+// ("`<script>` not rendered: <message>"); a paragraph of report.md.
+std::string figure_markdown(const FigureResult& f, const std::string& what);
 // Figure 5 (or why it was not rendered) and what it shows.
 std::string figure5_section(const FigureResult& figure5, const ReportOptions& options);
 // The best genomes and the Eq. 1 check (best_genomes_markdown()).

@@ -13,6 +13,7 @@
 #include "report/figure6_panels.hpp"
 #include "report/gnuplot.hpp"
 #include "report/replay_page.hpp"
+#include "report/report_markdown.hpp"
 #include "report/run_convergence.hpp"
 
 namespace snakebot::report {
@@ -20,18 +21,6 @@ namespace snakebot::report {
 namespace fs = std::filesystem;
 
 namespace {
-
-// "![what](stem.png)" and a link to the vector file, or why the figure was not rendered.
-std::string figure_markdown(const FigureResult& f, const std::string& what) {
-  std::string s;
-  if (!f.rendered) {
-    s.append("`").append(f.script.filename().string()).append("` not rendered: ");
-    return s.append(f.message).append("\n\n");
-  }
-  const std::string png = f.png.filename().string(), vec = f.vector.filename().string();
-  s.append("![").append(what).append("](").append(png).append(")\n\nVector: [");
-  return s.append(vec).append("](").append(vec).append(").\n\n");
-}
 
 // The run folder at `run_dir`, read; InputError when it is not one, cannot be read or has no
 // generation yet.

@@ -157,7 +157,7 @@ TEST(Report, RobustnessUnderMpiMatchesOneRank) {
   // The robust values' figure: its data from the same trials, the section naming its script.
   EXPECT_EQ(slurp(base + "/r3/robust_values.dat"), slurp(base + "/r1/robust_values.dat"));
   EXPECT_THAT(slurp(base + "/r1/report.md"),
-              HasSubstr("### The robust value of every run\n\nThe figure was not rendered: "));
+              HasSubstr("### The robust value of every run\n\n`robust_values.gp` not rendered: "));
   EXPECT_THAT(slurp(base + "/r1/report.md"), HasSubstr("script `robust_values.gp`"));
   // Table 2's robust rows and the pairwise tests on them come from the same trials.
   EXPECT_EQ(slurp(base + "/r3/table2.csv"), slurp(base + "/r1/table2.csv"));
