@@ -89,6 +89,12 @@ add_test(NAME scripts_calibration_gate
   COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/calibration_gate_test.py
           ${PROJECT_SOURCE_DIR})
 set_tests_properties(scripts_calibration_gate PROPERTIES LABELS scripts TIMEOUT 60)
+# scripts/seed_gain.py, what the corridor stage added to the shared stage 1's seeds, on synthetic
+# report folders.
+add_test(NAME scripts_seed_gain
+  COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/scripts/seed_gain_test.py
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(scripts_seed_gain PROPERTIES LABELS scripts TIMEOUT 60)
 # The documentation (README.md, docs/*.md): relative links and their #anchors resolve, no link leaves
 # the repository, README stays short (scripts/check_docs.py; the test also checks the checker).
 add_test(NAME docs_links
