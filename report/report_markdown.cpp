@@ -1,6 +1,7 @@
 #include "report/report_markdown.hpp"
 
 #include <cstdio>
+#include <string_view>
 
 #include "report/best_genomes.hpp"
 #include "report/figure6.hpp"
@@ -148,16 +149,26 @@ std::string paper_rows(const std::vector<ApproachStatistics>& rows) {
   return s;
 }
 
-std::string metric_label(PairMetric m) {
+// How report.md names a pairwise metric: in a table cell or a sentence, and above its tests.
+struct MetricProse {
+  std::string_view label;
+  std::string_view heading;
+};
+
+MetricProse metric_prose(PairMetric m) {
   switch (m) {
     case PairMetric::BestOfRun:
-      return "best-of-run";
+      return {"best-of-run", "On best-of-run fitness (the paper's metric):\n\n"};
     case PairMetric::Robust:
-      return "robust value";
+      return {"robust value",
+              "On the robust value (each run's mean over its K unseen trials):\n\n"};
     case PairMetric::RobustAgainstSeed:
-      return "robust value against the seed";
+      return {"robust value against the seed",
+              "On the robust value against the seed (run r of an arm sharing stage 1 against the "
+              "first genome of stage-1 run r's pool, a sensorless seed its generation 0 holds as "
+              "it is, on the same unseen trials: what the corridor stage added):\n\n"};
   }
-  return "";
+  return {"", ""};
 }
 
 }  // namespace
@@ -218,21 +229,6 @@ std::string table2_markdown(const std::vector<ApproachStatistics>& rows, const R
   return s;
 }
 
-// The line above a metric's table of tests.
-std::string metric_heading(PairMetric m) {
-  switch (m) {
-    case PairMetric::BestOfRun:
-      return "On best-of-run fitness (the paper's metric):\n\n";
-    case PairMetric::Robust:
-      return "On the robust value (each run's mean over its K unseen trials):\n\n";
-    case PairMetric::RobustAgainstSeed:
-      return "On the robust value against the seed (run r of an arm sharing stage 1 against the "
-             "first genome of stage-1 run r's pool, a sensorless seed its generation 0 holds as "
-             "it is, on the same unseen trials: what the corridor stage added):\n\n";
-  }
-  return "";
-}
-
 std::string pairwise_markdown(const std::vector<PairTest>& tests) {
   if (tests.empty()) return "No pair of approaches with finished runs.\n";
   std::string s;
@@ -240,7 +236,7 @@ std::string pairwise_markdown(const std::vector<PairTest>& tests) {
     const PairTest& t = tests[i];
     // One table per metric, best-of-run first.
     if (i == 0 || tests[i - 1].metric != t.metric) {
-      s += std::string(i == 0 ? "" : "\n") + metric_heading(t.metric);
+      s += std::string(i == 0 ? "" : "\n") + std::string(metric_prose(t.metric).heading);
       s += "| A | B | test | n A | n B | statistic | z | p (two-sided) | p (Holm) | A12 | "
            "shift A − B [" +
            fmt("%g", 100.0 * kShiftConfidence) +
@@ -367,8 +363,8 @@ std::string paper_question_section(const std::vector<PairTest>& tests,
   for (const OrderingReading& r : readings)
     for (const OrderingStep& s : r.steps) {
       const bool paired = s.test->test == PairTestKind::WilcoxonSignedRank;
-      md += "| " + metric_label(r.metric) + " | " + s.higher + " > " + s.lower + " | " +
-            (paired ? "signed-rank" : "Mann–Whitney") + " | " +
+      md += "| " + std::string(metric_prose(r.metric).label) + " | " + s.higher + " > " + s.lower +
+            " | " + (paired ? "signed-rank" : "Mann–Whitney") + " | " +
             (paired ? std::to_string(s.test->n_a) + " pairs"
                     : std::to_string(s.test->n_a) + ", " + std::to_string(s.test->n_b)) +
             " | " + shift_text(s.shift) + " | " + fmt("%.2f", s.a12) + " | " +
@@ -376,7 +372,7 @@ std::string paper_question_section(const std::vector<PairTest>& tests,
     }
   md += "\n";
   for (const OrderingReading& r : readings)
-    md += "- On the " + metric_label(r.metric) + ": **" + order + " " +
+    md += "- On the " + std::string(metric_prose(r.metric).label) + ": **" + order + " " +
           std::string(verdict_name(r.verdict)) + "**.\n";
   md +=
       "\nRead off the pairwise tests above by one fixed rule: a step A > B is "
