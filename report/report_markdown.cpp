@@ -12,7 +12,7 @@ namespace snakebot::report {
 
 namespace {
 
-// "Vector: [fig5.pdf](fig5.pdf)."
+// Table 2's effort cell: E with the generation i and the runs R it needs, or why there is none.
 std::string effort_text(const ApproachStatistics& s) {
   if (!s.population) return "n/a (" + s.population_source + ")";
   if (!s.effort.effort) return "∞ (no success)";

@@ -18,7 +18,6 @@ missing file or a malformed row, named by file and line).
 import argparse
 import csv
 import json
-import math
 import os
 import statistics
 import sys
@@ -72,24 +71,19 @@ def corridor_ends(report):
 
 
 def pearson(x, y):
-    if len(x) < 2:
+    """Pearson's r, or None with fewer than two runs or a constant side."""
+    try:
+        return statistics.correlation(x, y)
+    except statistics.StatisticsError:
         return None
-    mx, my = statistics.mean(x), statistics.mean(y)
-    sxy = sum((a - mx) * (b - my) for a, b in zip(x, y))
-    sxx = sum((a - mx) ** 2 for a in x)
-    syy = sum((b - my) ** 2 for b in y)
-    return None if sxx == 0 or syy == 0 else sxy / math.sqrt(sxx * syy)
 
 
 def group(runs, robust, seeds_name):
-    arm = [robust[r] for r in runs]
-    seed = [robust[(seeds_name, r[1])] for r in runs]
-    return {
-        "runs": len(runs),
-        "robust": statistics.mean(arm) if runs else None,
-        "seeds": statistics.mean(seed) if runs else None,
-        "gain": statistics.mean(arm) - statistics.mean(seed) if runs else None,
-    }
+    if not runs:
+        return {"runs": 0, "robust": None, "seeds": None, "gain": None}
+    arm = statistics.mean(robust[r] for r in runs)
+    seed = statistics.mean(robust[(seeds_name, r[1])] for r in runs)
+    return {"runs": len(runs), "robust": arm, "seeds": seed, "gain": arm - seed}
 
 
 def analyse(report, arms, seeds_name):
